@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "aerocalc/api/route.hpp"
+#include "aerocalc/api/schemas.hpp"
+
+namespace aerocalc::api {
+
+/// The route table and the computation pipeline the server drives:
+/// match → prepare (validate, defaults) → cache key → render (compute,
+/// meta, serialize). Knows no HTTP library; thread-safe after set-up.
+class Api {
+ public:
+  /// Builds the schemas and every endpoint family's routes.
+  Api();
+
+  /// Add a route (the server adds its service endpoints, so that the
+  /// OpenAPI document lists them too). Not thread-safe: call before serving.
+  void add(Route route);
+
+  const std::vector<Route>& routes() const { return routes_; }
+  const SchemaRegistry& schemas() const { return schemas_; }
+
+  /// The route for `method` and `path`, filling `params` from {placeholders}.
+  /// nullptr when none; then `allowed` lists the methods the path does have
+  /// (empty: unknown path → 404; else → 405 with Allow).
+  const Route* match(std::string_view method, std::string_view path, PathParams& params,
+                     std::vector<std::string>& allowed) const;
+
+  /// Validate a request document against the route's schema and apply its
+  /// defaults. Throws ApiError 422 with a pointer for each problem.
+  nlohmann::json prepare(const Route& route, nlohmann::json request) const;
+
+  /// The text whose hash keys the cache: route name, canonical input (sorted
+  /// keys, every number as a double), representation and engine version.
+  std::string cache_key_material(const Route& route, const nlohmann::json& input, Format format) const;
+
+  /// Compute and serialize. Engine errors become ApiError 422.
+  std::string render(const Route& route, const nlohmann::json& input, Format format) const;
+
+ private:
+  SchemaRegistry schemas_;
+  std::vector<Route> routes_;
+};
+
+/// The OpenAPI 3.1 document of every route in the table, with the schemas as
+/// components (generated, so it cannot drift from what the server does).
+nlohmann::json openapi_document(const Api& api);
+
+}  // namespace aerocalc::api

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace aerocalc::api {
+
+/// Representations a computation can be answered in.
+enum class Format { Json, Csv };
+
+using PathParams = std::map<std::string, std::string>;
+
+/// A response that is not a computation (documents, service endpoints).
+struct Reply {
+  int status = 200;
+  std::string content_type = "application/json";
+  std::string body;
+};
+
+/// One entry of the route table. Either a computation (request document →
+/// validated against `request_schema`, defaults applied → `compute`, cached by
+/// the server when `worth_caching` says so) or a plain `serve` route.
+struct Route {
+  std::string method;            ///< "GET" or "POST" (HEAD is answered by GET routes)
+  std::string path;              ///< "/v1/atmosphere", "/v1/schemas/{name}"
+  std::string name;              ///< label for metrics and cache keys, shared by GET and POST twins
+  std::string summary;
+  std::string description;
+  std::string request_schema;    ///< schema name; empty for routes without input
+  std::string response_schema;   ///< schema name of the 200 body; empty when not JSON
+  std::string response_content_type = "application/json";
+
+  /// Computation: validated input (defaults applied, SI or English as the
+  /// input says) → response document. The API adds `meta.engine_version`
+  /// and `meta.units`; the function sets `meta.equations`.
+  std::function<nlohmann::json(const nlohmann::json& input)> compute;
+  /// Whether a cache lookup is cheaper than computing this input.
+  std::function<bool(const nlohmann::json& input)> worth_caching;
+  /// CSV rendering of a response document, for routes with tabular output.
+  std::function<std::string(const nlohmann::json& body)> to_csv;
+
+  /// Non-computation routes.
+  std::function<Reply(const PathParams& params)> serve;
+
+  bool is_computation() const { return static_cast<bool>(compute); }
+  /// GET computations take their request document from the query string.
+  bool takes_query() const { return is_computation() && method == "GET"; }
+};
+
+}  // namespace aerocalc::api

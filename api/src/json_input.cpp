@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: MIT
+#include "aerocalc/api/json_input.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <vector>
+
+#include "aerocalc/api/problem.hpp"
+
+namespace aerocalc::api {
+namespace {
+
+using nlohmann::json;
+
+bool mentions_non_finite_literal(std::string_view body, std::size_t at) {
+  const std::size_t from = at > 16 ? at - 16 : 0;
+  const std::string_view near = body.substr(from, 32);
+  return near.find("NaN") != std::string_view::npos || near.find("nan") != std::string_view::npos ||
+         near.find("Infinity") != std::string_view::npos || near.find("inf") != std::string_view::npos;
+}
+
+void collect_non_finite(const json& node, const std::string& pointer, std::vector<FieldError>& out) {
+  if (out.size() >= 20) return;
+  if (node.is_number_float() && !std::isfinite(node.get<double>())) {
+    out.push_back({pointer, "is not a finite number; send a value within the range of a double"});
+  } else if (node.is_object()) {
+    for (const auto& [key, value] : node.items()) collect_non_finite(value, pointer + "/" + pointer_token(key), out);
+  } else if (node.is_array()) {
+    for (std::size_t i = 0; i < node.size(); ++i) collect_non_finite(node[i], pointer + "/" + std::to_string(i), out);
+  }
+}
+
+// Strict: the whole text must be a number. Returns false when it is not one.
+bool parse_number(const std::string& text, double& value) {
+  if (text.empty()) return false;
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  if (*begin == '+') ++begin;
+  auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec == std::errc::result_out_of_range) {
+    value = HUGE_VAL;  // "1e999": a number, but not a finite one
+    return ptr == end;
+  }
+  return ec == std::errc() && ptr == end;
+}
+
+}  // namespace
+
+json parse_json_body(std::string_view body) {
+  if (body.find_first_not_of(" \t\r\n") == std::string_view::npos)
+    throw ApiError(400, status_title(400), "The request body is empty; send a JSON object.");
+  json document;
+  try {
+    document = json::parse(body);
+  } catch (const json::parse_error& e) {
+    std::string detail = "The request body is not valid JSON (byte " + std::to_string(e.byte) + ")";
+    if (mentions_non_finite_literal(body, e.byte))
+      detail += ": JSON has no NaN or Infinity; send finite numbers";
+    throw ApiError(400, status_title(400), detail + ".",
+                   {{"", std::string("parse error at byte ") + std::to_string(e.byte)}});
+  }
+  require_finite_numbers(document);
+  return document;
+}
+
+json query_to_json(const std::multimap<std::string, std::string>& params) {
+  json document = json::object();
+  std::vector<FieldError> errors;
+  auto convert = [&](const std::string& key, const std::string& text) -> json {
+    double v = 0.0;
+    if (!parse_number(text, v)) return text;
+    if (!std::isfinite(v)) errors.push_back({"/" + pointer_token(key), "'" + text + "' is not a finite number"});
+    return v;
+  };
+  for (auto it = params.begin(); it != params.end(); it = params.upper_bound(it->first)) {
+    const std::string& key = it->first;
+    const auto count = params.count(key);
+    std::vector<std::string> parts;
+    auto [first, last] = params.equal_range(key);
+    for (auto p = first; p != last; ++p) {
+      const std::string& value = p->second;
+      if (value.find(',') == std::string::npos) {
+        parts.push_back(value);
+        continue;
+      }
+      std::size_t start = 0;
+      while (true) {
+        auto comma = value.find(',', start);
+        parts.push_back(value.substr(start, comma - start));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+    }
+    const bool list = count > 1 || parts.size() > 1;
+    if (!list) {
+      document[key] = convert(key, parts.front());
+    } else {
+      json array = json::array();
+      for (const auto& part : parts) array.push_back(convert(key, part));
+      document[key] = std::move(array);
+    }
+  }
+  if (!errors.empty()) throw invalid_request(std::move(errors));
+  return document;
+}
+
+void require_finite_numbers(const json& document) {
+  std::vector<FieldError> errors;
+  collect_non_finite(document, "", errors);
+  if (!errors.empty()) throw invalid_request(std::move(errors));
+}
+
+}  // namespace aerocalc::api

@@ -1,0 +1,12 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Each endpoint family registers its routes here; Api's constructor calls them all.
+namespace aerocalc::api {
+
+class Api;
+
+void register_atmosphere_routes(Api& api);
+void register_document_routes(Api& api);
+
+}  // namespace aerocalc::api

@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: MIT
+#include "config.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <functional>
+#include <map>
+#include <thread>
+
+#include "aerocalc/version.hpp"
+
+namespace aerocalc::server {
+namespace {
+
+// One option: its flag, environment variable, help text, and how to store it.
+struct Option {
+  std::string flag;
+  std::string env;
+  std::string help;
+  std::function<bool(Config&, const std::string&)> set;  // false: value invalid
+};
+
+template <typename T>
+bool parse_integer(const std::string& text, T& out, T min, T max) {
+  T value{};
+  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || ptr != text.data() + text.size() || value < min || value > max) return false;
+  out = value;
+  return true;
+}
+
+bool parse_bool(const std::string& text, bool& out) {
+  if (text == "1" || text == "true" || text == "on" || text == "yes") return out = true, true;
+  if (text == "0" || text == "false" || text == "off" || text == "no") return out = false, true;
+  return false;
+}
+
+bool one_of(const std::string& text, std::initializer_list<const char*> allowed, std::string& out) {
+  for (const char* a : allowed)
+    if (text == a) return out = text, true;
+  return false;
+}
+
+const std::vector<Option>& options() {
+  static const std::vector<Option> list = {
+      {"--host", "AEROCALC_HOST", "address to listen on (default 127.0.0.1; 0.0.0.0 for all)",
+       [](Config& c, const std::string& v) { return !v.empty() && (c.host = v, true); }},
+      {"--port", "AEROCALC_PORT", "TCP port (default 8080; 0 picks a free port and logs it)",
+       [](Config& c, const std::string& v) { return parse_integer(v, c.port, 0, 65535); }},
+      {"--db", "AEROCALC_DB", "SQLite file for the result cache (default aerocalc.db; :memory: keeps nothing on disk)",
+       [](Config& c, const std::string& v) { return !v.empty() && (c.db = v, true); }},
+      {"--threads", "AEROCALC_THREADS", "worker threads, one per open connection (default 128 per core, at least 64)",
+       [](Config& c, const std::string& v) { return parse_integer(v, c.threads, 1, 4096); }},
+      {"--cache-max-mb", "AEROCALC_CACHE_MAX_MB", "bound on cached results in MiB, least recently used evicted (default 256)",
+       [](Config& c, const std::string& v) { return parse_integer<std::size_t>(v, c.cache_max_mb, 0, 1 << 20); }},
+      {"--log-level", "AEROCALC_LOG_LEVEL", "trace, debug, info, warn, error or off (default info)",
+       [](Config& c, const std::string& v) {
+         return one_of(v, {"trace", "debug", "info", "warn", "error", "off"}, c.log_level);
+       }},
+      {"--log-format", "AEROCALC_LOG_FORMAT", "text or json: json writes one object per line (default text)",
+       [](Config& c, const std::string& v) { return one_of(v, {"text", "json"}, c.log_format); }},
+      {"--access-log", "AEROCALC_ACCESS_LOG", "log one line per request: true or false (default true)",
+       [](Config& c, const std::string& v) { return parse_bool(v, c.access_log); }},
+      {"--tcp-nodelay", "AEROCALC_TCP_NODELAY", "disable Nagle's algorithm: true or false (default true)",
+       [](Config& c, const std::string& v) { return parse_bool(v, c.tcp_nodelay); }},
+      {"--keep-alive-max", "AEROCALC_KEEP_ALIVE_MAX", "requests per keep-alive connection (default 100000)",
+       [](Config& c, const std::string& v) {
+         return parse_integer<std::size_t>(v, c.keep_alive_max_count, 1, 100000000);
+       }},
+      {"--keep-alive-timeout", "AEROCALC_KEEP_ALIVE_TIMEOUT", "seconds an idle keep-alive connection is kept (default 5)",
+       [](Config& c, const std::string& v) { return parse_integer(v, c.keep_alive_timeout_s, 0, 3600); }},
+      {"--read-timeout", "AEROCALC_READ_TIMEOUT", "seconds to wait for request data (default 5)",
+       [](Config& c, const std::string& v) { return parse_integer(v, c.read_timeout_s, 1, 3600); }},
+      {"--write-timeout", "AEROCALC_WRITE_TIMEOUT", "seconds to wait while sending a response (default 5)",
+       [](Config& c, const std::string& v) { return parse_integer(v, c.write_timeout_s, 1, 3600); }},
+      {"--max-body-bytes", "AEROCALC_MAX_BODY_BYTES", "largest request body; larger ones get 413 (default 1048576)",
+       [](Config& c, const std::string& v) {
+         return parse_integer<std::size_t>(v, c.max_body_bytes, 1, std::size_t{1} << 34);
+       }},
+  };
+  return list;
+}
+
+const Option* find_flag(const std::string& flag) {
+  for (const auto& o : options())
+    if (o.flag == flag) return &o;
+  return nullptr;
+}
+
+}  // namespace
+
+int Config::effective_threads() const {
+  if (threads > 0) return threads;
+  // cpp-httplib holds a pool thread for each open keep-alive connection, so
+  // the pool bounds concurrent connections, not CPU use: size it for them.
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(64, 128 * cores);
+}
+
+std::string usage() {
+  std::string text =
+      "Usage: aerocalc-server [options]\n"
+      "aerocalc computation service (engine " +
+      std::string(kEngineVersion) +
+      "): JSON REST API over HTTP.\n\n"
+      "Options (each also from its environment variable; a flag wins):\n";
+  for (const auto& o : options()) {
+    std::string left = "  " + o.flag + " VALUE";
+    left.resize(std::max<std::size_t>(left.size() + 2, 30), ' ');
+    text += left + o.help + " [" + o.env + "]\n";
+  }
+  text += "  --version                   print the version and exit\n"
+          "  --help                      print this text and exit\n";
+  return text;
+}
+
+ParsedConfig parse_config(const std::vector<std::string>& args, const std::vector<std::string>& environment) {
+  Config config;
+  std::map<std::string, std::string> env;
+  for (const auto& entry : environment)
+    if (auto eq = entry.find('='); eq != std::string::npos) env[entry.substr(0, eq)] = entry.substr(eq + 1);
+
+  for (const auto& o : options()) {
+    auto it = env.find(o.env);
+    if (it != env.end() && !o.set(config, it->second))
+      return {std::nullopt, 2, "aerocalc-server: invalid value '" + it->second + "' for " + o.env + ": " + o.help + "\n"};
+  }
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    std::string flag = args[i], value;
+    bool has_value = false;
+    if (flag == "--help" || flag == "-h") return {std::nullopt, 0, usage()};
+    if (flag == "--version") return {std::nullopt, 0, std::string("aerocalc-server ") + kEngineVersion + "\n"};
+    if (auto eq = flag.find('='); eq != std::string::npos) {
+      value = flag.substr(eq + 1), flag = flag.substr(0, eq), has_value = true;
+    }
+    const Option* o = find_flag(flag);
+    if (!o) return {std::nullopt, 2, "aerocalc-server: unknown option '" + flag + "'\n\n" + usage()};
+    if (!has_value) {
+      if (i + 1 >= args.size()) return {std::nullopt, 2, "aerocalc-server: " + flag + " needs a value: " + o->help + "\n"};
+      value = args[++i];
+    }
+    if (!o->set(config, value))
+      return {std::nullopt, 2, "aerocalc-server: invalid value '" + value + "' for " + flag + ": " + o->help + "\n"};
+  }
+  return {config, 0, {}};
+}
+
+}  // namespace aerocalc::server

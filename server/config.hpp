@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace aerocalc::server {
+
+/// Everything the server can be told, from flags or AEROCALC_* environment
+/// variables (a flag wins over the environment).
+struct Config {
+  std::string host = "127.0.0.1";
+  int port = 8080;                  ///< 0: pick a free port and log it
+  std::string db = "aerocalc.db";   ///< SQLite file; ":memory:" for none on disk
+  int threads = 0;                  ///< worker pool size; 0: from the core count
+  std::size_t cache_max_mb = 256;   ///< result cache bound
+  std::string log_level = "info";   ///< trace, debug, info, warn, error, off
+  std::string log_format = "text";  ///< text | json
+  bool access_log = true;           ///< one line per request
+  // Transport tuning (measured in bench/README.md).
+  bool tcp_nodelay = true;
+  std::size_t keep_alive_max_count = 100000;
+  int keep_alive_timeout_s = 5;
+  int read_timeout_s = 5;
+  int write_timeout_s = 5;
+  std::size_t max_body_bytes = 1 << 20;  ///< larger request bodies get 413
+
+  /// The pool size to use: `threads`, or the default for this machine.
+  int effective_threads() const;
+};
+
+/// Outcome of reading the command line: run with a config, or exit now with
+/// `exit_code` after printing `message` (for --help, --version, bad flags).
+struct ParsedConfig {
+  std::optional<Config> config;
+  int exit_code = 0;
+  std::string message;
+};
+
+/// Read flags (`--port 8080` or `--port=8080`) over the environment.
+/// `environment` is the process environment as "NAME=value" strings.
+ParsedConfig parse_config(const std::vector<std::string>& args, const std::vector<std::string>& environment);
+
+/// The --help text.
+std::string usage();
+
+}  // namespace aerocalc::server

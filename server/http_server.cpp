@@ -1,0 +1,368 @@
+// SPDX-License-Identifier: MIT
+#include "http_server.hpp"
+
+#include <sys/socket.h>
+
+#include <chrono>
+#include <random>
+#include <stdexcept>
+
+#include <httplib.h>
+#include <spdlog/spdlog.h>
+
+#include "aerocalc/api/json_input.hpp"
+#include "aerocalc/api/problem.hpp"
+#include "aerocalc/version.hpp"
+#include "logging.hpp"
+#include "sha256.hpp"
+
+namespace aerocalc::server {
+namespace {
+
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+// What the pre-routing hook learns about a request, for the logger that runs
+// on the same worker thread after the response is written.
+struct RequestContext {
+  bool active = false;
+  Clock::time_point start;
+  std::string id;
+  std::string route = "unmatched";
+  std::string cache = "-";
+};
+thread_local RequestContext t_request;
+
+// cpp-httplib listens with a small backlog; a burst of new connections
+// (a load balancer's pool, wrk's 256) then waits out SYN retransmits.
+class TunedServer : public httplib::Server {
+ public:
+  void raise_backlog(int backlog) { ::listen(svr_sock_, backlog); }
+};
+
+bool valid_request_id(const std::string& id) {
+  if (id.empty() || id.size() > 64) return false;
+  for (char c : id)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') return false;
+  return true;
+}
+
+std::string new_request_id() {
+  thread_local std::mt19937_64 random{std::random_device{}()};
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::uint64_t v = random();
+  std::string id(16, '0');
+  for (int i = 15; i >= 0; --i, v >>= 4) id[static_cast<std::size_t>(i)] = kHex[v & 0xF];
+  return id;
+}
+
+bool header_has_token(const std::string& header, const std::string& token) {
+  return header.find(token) != std::string::npos;
+}
+
+bool etag_matches(const std::string& if_none_match, const std::string& etag) {
+  if (if_none_match.empty()) return false;
+  std::size_t start = 0;
+  while (start <= if_none_match.size()) {
+    auto comma = if_none_match.find(',', start);
+    std::string tag = if_none_match.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    auto first = tag.find_first_not_of(" \t");
+    auto last = tag.find_last_not_of(" \t");
+    tag = first == std::string::npos ? "" : tag.substr(first, last - first + 1);
+    if (tag.rfind("W/", 0) == 0) tag = tag.substr(2);
+    if (tag == "*" || tag == etag) return true;
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return false;
+}
+
+bool is_json_content_type(const std::string& content_type) {
+  std::string media = content_type.substr(0, content_type.find(';'));
+  while (!media.empty() && media.back() == ' ') media.pop_back();
+  for (auto& c : media) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return media.empty() || media == "application/json" || (media.size() > 5 && media.ends_with("+json"));
+}
+
+std::string generic_detail(int status, const Config& config) {
+  switch (status) {
+    case 400: return "The request could not be read as HTTP/1.1.";
+    case 404: return "There is no such route; GET /v1 lists them.";
+    case 413:
+      return "The request body is larger than this server's limit of " + std::to_string(config.max_body_bytes) +
+             " bytes; split the request into smaller ones.";
+    case 414: return "The request URI is too long; send the query as a POST body instead.";
+    case 431: return "The request headers are too large.";
+    default: return "The request could not be answered (HTTP " + std::to_string(status) + ").";
+  }
+}
+
+}  // namespace
+
+class HttpServer::Impl {
+ public:
+  Impl(const Config& config, api::Api& api, ResultCache& cache)
+      : config_(config), api_(api), cache_(cache) {
+    add_service_routes();
+    metrics_ = std::make_unique<Metrics>(route_labels(api_));
+    configure_transport();
+  }
+
+  int bind() {
+    const int port = config_.port == 0 ? server_.bind_to_any_port(config_.host)
+                                       : (server_.bind_to_port(config_.host, config_.port) ? config_.port : -1);
+    if (port < 0)
+      throw std::runtime_error("cannot listen on " + config_.host + ":" + std::to_string(config_.port) +
+                               " (address in use, or not an address of this machine)");
+    server_.raise_backlog(4096);
+    return port;
+  }
+
+  void run() { server_.listen_after_bind(); }
+  void stop() { server_.stop(); }
+
+ private:
+  static std::vector<std::string> route_labels(const api::Api& api) {
+    std::vector<std::string> labels;
+    for (const auto& r : api.routes()) labels.push_back(r.name);
+    return labels;
+  }
+
+  void add_service_routes() {
+    api::Route health;
+    health.method = "GET", health.path = "/healthz", health.name = "healthz";
+    health.summary = "Liveness: the process is up and serving";
+    health.serve = [](const api::PathParams&) { return api::Reply{200, "application/json", R"({"status":"ok"})"}; };
+    api_.add(health);
+
+    api::Route ready;
+    ready.method = "GET", ready.path = "/readyz", ready.name = "readyz";
+    ready.summary = "Readiness: the database is usable (status ready), or the service runs without it (degraded)";
+    ready.serve = [this](const api::PathParams&) {
+      const bool ok = cache_.usable();
+      json body = {{"status", ok ? "ready" : "degraded"}, {"database", cache_.status()}};
+      return api::Reply{200, "application/json", body.dump()};
+    };
+    api_.add(ready);
+
+    api::Route metrics;
+    metrics.method = "GET", metrics.path = "/metrics", metrics.name = "metrics";
+    metrics.summary = "Prometheus metrics: requests by route and status, latency histograms, cache counters";
+    metrics.response_content_type = "text/plain";
+    metrics.serve = [this](const api::PathParams&) {
+      return api::Reply{200, "text/plain; version=0.0.4; charset=utf-8", metrics_text()};
+    };
+    api_.add(metrics);
+  }
+
+  std::string metrics_text() const {
+    std::string out = metrics_->prometheus_text();
+    const ResultCache::Stats s = cache_.stats();
+    auto counter = [&](const char* name, const char* help, double value) {
+      out += std::string("# HELP ") + name + " " + help + "\n# TYPE " + name + " counter\n";
+      out += prometheus_sample(name, {}, value);
+    };
+    counter("aerocalc_cache_hits_total", "Result cache lookups that found an entry.", static_cast<double>(s.hits));
+    counter("aerocalc_cache_misses_total", "Result cache lookups that found none.", static_cast<double>(s.misses));
+    counter("aerocalc_cache_stores_total", "Results stored in the cache.", static_cast<double>(s.stores));
+    counter("aerocalc_cache_evictions_total", "Entries evicted to respect --cache-max-mb.",
+            static_cast<double>(s.evictions));
+    counter("aerocalc_cache_errors_total", "Database failures absorbed by the cache.", static_cast<double>(s.errors));
+    out += "# HELP aerocalc_cache_bytes Size of the cached bodies.\n# TYPE aerocalc_cache_bytes gauge\n";
+    out += prometheus_sample("aerocalc_cache_bytes", {}, static_cast<double>(cache_.stored_bytes()));
+    out += "# HELP aerocalc_cache_usable 1 when the result cache's database is usable.\n"
+           "# TYPE aerocalc_cache_usable gauge\n";
+    out += prometheus_sample("aerocalc_cache_usable", {}, cache_.usable() ? 1.0 : 0.0);
+    return out;
+  }
+
+  void configure_transport() {
+    const int threads = config_.effective_threads();
+    server_.new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<std::size_t>(threads)); };
+    server_.set_tcp_nodelay(config_.tcp_nodelay);
+    server_.set_keep_alive_max_count(config_.keep_alive_max_count);
+    server_.set_keep_alive_timeout(config_.keep_alive_timeout_s);
+    server_.set_read_timeout(config_.read_timeout_s, 0);
+    server_.set_write_timeout(config_.write_timeout_s, 0);
+    server_.set_payload_max_length(config_.max_body_bytes);
+
+    server_.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+      begin_request(req, res);
+      return httplib::Server::HandlerResponse::Unhandled;
+    });
+    auto handler = [this](const httplib::Request& req, httplib::Response& res) { handle(req, res); };
+    server_.Get(".*", handler);
+    server_.Post(".*", handler);
+    server_.Put(".*", handler);
+    server_.Patch(".*", handler);
+    server_.Delete(".*", handler);
+    server_.Options(".*", handler);
+    // Statuses cpp-httplib sets itself (400 unreadable request, 413, 414)
+    // arrive here with an empty body: give them problem+json too.
+    server_.set_error_handler(httplib::Server::HandlerWithResponse(
+        [this](const httplib::Request& req, httplib::Response& res) {
+          if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+          write_problem(req, res,
+                        api::ApiError(res.status, api::status_title(res.status), generic_detail(res.status, config_)));
+          return httplib::Server::HandlerResponse::Handled;
+        }));
+    server_.set_exception_handler([this](const httplib::Request& req, httplib::Response& res, std::exception_ptr ep) {
+      answer_exception(req, res, ep);
+    });
+    server_.set_logger([this](const httplib::Request& req, const httplib::Response& res) { end_request(req, res); });
+  }
+
+  void begin_request(const httplib::Request& req, httplib::Response& res) {
+    t_request.active = true;
+    t_request.start = Clock::now();
+    const std::string incoming = req.get_header_value("X-Request-Id");
+    t_request.id = valid_request_id(incoming) ? incoming : new_request_id();
+    t_request.route = "unmatched";
+    t_request.cache = "-";
+    res.set_header("X-Request-Id", t_request.id);
+    metrics_->request_started();
+  }
+
+  void end_request(const httplib::Request& req, const httplib::Response& res) {
+    if (!t_request.active) {  // answered before routing (unreadable request line, 414)
+      metrics_->request_started();
+      t_request.start = Clock::now();
+      t_request.id = "-";
+      t_request.route = "unmatched";
+      t_request.cache = "-";
+    }
+    const auto elapsed = std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - t_request.start);
+    metrics_->request_finished(t_request.route, req.method, res.status, static_cast<double>(elapsed.count()) * 1e-6);
+    if (config_.access_log)
+      log_access({t_request.id, req.method, req.path, res.status, static_cast<long long>(elapsed.count()),
+                  t_request.cache, req.remote_addr});
+    t_request.active = false;
+  }
+
+  void handle(const httplib::Request& req, httplib::Response& res) {
+    try {
+      route_request(req, res);
+    } catch (...) {
+      answer_exception(req, res, std::current_exception());
+    }
+  }
+
+  // The one place where exceptions become responses.
+  void answer_exception(const httplib::Request& req, httplib::Response& res, std::exception_ptr ep) {
+    try {
+      std::rethrow_exception(ep);
+    } catch (const api::ApiError& e) {
+      write_problem(req, res, e);
+    } catch (const std::exception& e) {
+      spdlog::error("request {} {} {}: unhandled exception: {}", t_request.id, req.method, req.path, e.what());
+      write_problem(req, res, api::ApiError(500, api::status_title(500),
+                                            "The server failed to answer this request; it has been logged with "
+                                            "request id " + t_request.id + "."));
+    } catch (...) {
+      spdlog::error("request {} {} {}: unhandled non-standard exception", t_request.id, req.method, req.path);
+      write_problem(req, res, api::ApiError(500, api::status_title(500),
+                                            "The server failed to answer this request; it has been logged with "
+                                            "request id " + t_request.id + "."));
+    }
+  }
+
+  void write_problem(const httplib::Request& req, httplib::Response& res, const api::ApiError& e) {
+    json doc = api::problem_document(e.status(), e.title(), e.detail(), e.errors(), req.path);
+    if (t_request.active) doc["request_id"] = t_request.id;
+    res.status = e.status();
+    res.set_content(doc.dump(-1, ' ', false, json::error_handler_t::replace), "application/problem+json");
+  }
+
+  void route_request(const httplib::Request& req, httplib::Response& res) {
+    api::PathParams params;
+    std::vector<std::string> allowed;
+    const api::Route* route = api_.match(req.method, req.path, params, allowed);
+    if (!route) {
+      if (allowed.empty()) throw api::ApiError(404, api::status_title(404), generic_detail(404, config_));
+      std::string allow;
+      for (const auto& m : allowed) allow += (allow.empty() ? "" : ", ") + m;
+      res.set_header("Allow", allow);
+      throw api::ApiError(405, api::status_title(405),
+                          req.method + " is not allowed on " + req.path + "; use " + allow + ".");
+    }
+    t_request.route = route->name;
+    if (!route->is_computation()) {
+      if (!req.params.empty() && route->name != "schema")
+        throw api::invalid_request({{"", "this route takes no query parameters"}});
+      api::Reply reply = route->serve(params);
+      res.status = reply.status;
+      res.set_content(std::move(reply.body), reply.content_type.c_str());
+      return;
+    }
+    answer_computation(*route, req, res);
+  }
+
+  void answer_computation(const api::Route& route, const httplib::Request& req, httplib::Response& res) {
+    const bool csv = route.to_csv && header_has_token(req.get_header_value("Accept"), "text/csv");
+    const api::Format format = csv ? api::Format::Csv : api::Format::Json;
+    json request;
+    if (route.takes_query()) {
+      request = api::query_to_json(req.params);
+    } else {
+      const std::string content_type = req.get_header_value("Content-Type");
+      if (!is_json_content_type(content_type))
+        throw api::ApiError(415, api::status_title(415),
+                            "Send the request body as JSON with Content-Type: application/json (got '" + content_type +
+                                "'); with curl use --json or -H 'Content-Type: application/json'.");
+      request = api::parse_json_body(req.body);
+    }
+    const json input = api_.prepare(route, std::move(request));
+    const std::string key = sha256_hex(api_.cache_key_material(route, input, format));
+    const std::string etag = "\"" + key.substr(0, 40) + "\"";
+    res.set_header("ETag", etag);
+    res.set_header("X-Engine-Version", kEngineVersion);
+    res.set_header("Cache-Control", "no-cache");
+    res.set_header("Vary", "Accept");
+    const char* content_type = csv ? "text/csv; charset=utf-8; header=present" : "application/json";
+
+    if (etag_matches(req.get_header_value("If-None-Match"), etag)) {
+      res.status = 304;
+      set_cache_status(res, "hit");
+      return;
+    }
+    const bool cacheable = route.worth_caching && route.worth_caching(input);
+    if (!cacheable) {
+      res.set_content(api_.render(route, input, format), content_type);
+      set_cache_status(res, "bypass");
+      return;
+    }
+    const bool refresh = header_has_token(req.get_header_value("Cache-Control"), "no-cache") ||
+                         header_has_token(req.get_header_value("Pragma"), "no-cache");
+    if (!refresh) {
+      if (auto hit = cache_.find(key)) {
+        res.set_content(std::move(*hit), content_type);
+        set_cache_status(res, "hit");
+        return;
+      }
+    }
+    std::string body = api_.render(route, input, format);
+    cache_.store(key, route.name, body);
+    res.set_content(std::move(body), content_type);
+    set_cache_status(res, "miss");
+  }
+
+  static void set_cache_status(httplib::Response& res, const char* status) {
+    res.set_header("X-Cache", status);
+    t_request.cache = status;
+  }
+
+  const Config config_;
+  api::Api& api_;
+  ResultCache& cache_;
+  std::unique_ptr<Metrics> metrics_;
+  TunedServer server_;
+};
+
+HttpServer::HttpServer(const Config& config, api::Api& api, ResultCache& cache)
+    : impl_(std::make_unique<Impl>(config, api, cache)) {}
+HttpServer::~HttpServer() = default;
+int HttpServer::bind() { return impl_->bind(); }
+void HttpServer::run() { impl_->run(); }
+void HttpServer::stop() { impl_->stop(); }
+
+}  // namespace aerocalc::server

@@ -1,0 +1,37 @@
+# SPDX-License-Identifier: MIT
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# aerocalc_add_test(<name> LABEL <engine|api|server|http> SOURCES <files...> LIBS <targets...>)
+# One executable per suite; each GoogleTest case becomes a ctest test with the label.
+function(aerocalc_add_test name)
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main Threads::Threads)
+  target_compile_definitions(${name} PRIVATE
+    AEROCALC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    AEROCALC_SERVER_BINARY="$<TARGET_FILE:aerocalc-server>")
+  aerocalc_warnings(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+file(GLOB ENGINE_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/engine/*_test.cpp")
+if(ENGINE_TESTS)
+  aerocalc_add_test(engine_tests LABEL engine SOURCES ${ENGINE_TESTS} LIBS aerocalc_engine nlohmann_json::nlohmann_json)
+endif()
+
+file(GLOB API_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/api/*_test.cpp")
+if(API_TESTS)
+  aerocalc_add_test(api_tests LABEL api SOURCES ${API_TESTS} LIBS aerocalc_api)
+endif()
+
+file(GLOB SERVER_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/server/*_test.cpp")
+if(SERVER_TESTS)
+  aerocalc_add_test(server_tests LABEL server SOURCES ${SERVER_TESTS} LIBS aerocalc_server_lib)
+endif()
+
+file(GLOB HTTP_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/http/*.cpp")
+if(HTTP_TESTS)
+  aerocalc_add_test(http_tests LABEL http SOURCES ${HTTP_TESTS} LIBS PkgConfig::HTTPLIB nlohmann_json::nlohmann_json SQLite::SQLite3 aerocalc_api)
+  add_dependencies(http_tests aerocalc-server)
+endif()
