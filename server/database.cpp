@@ -461,6 +461,14 @@ bool Database::inspect_and_migrate(Connection& c) {
     journal_mode_ = std::string(q.text(0));  // "memory" for ":memory:"
   }
 
+  if (version == latest) {  // up to date: no write transaction, so opening never waits for another writer
+    schema_version_ = version;
+    usable_ = true;
+    fault_ = Fault::none;
+    status_ = "ok";
+    return true;
+  }
+
   auto migrate_failure = [&](int rc, std::string_view step) {
     fail(classify(rc), explain(rc, std::string("applying schema migration ") + std::string(step), message_of(db)));
     return false;

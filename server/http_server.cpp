@@ -287,8 +287,6 @@ class HttpServer::Impl {
     }
     t_request.route = route->name;
     if (!route->is_computation()) {
-      if (!req.params.empty() && route->name != "schema")
-        throw api::invalid_request({{"", "this route takes no query parameters"}});
       api::Reply reply = route->serve(params);
       res.status = reply.status;
       res.set_content(std::move(reply.body), reply.content_type.c_str());

@@ -29,15 +29,16 @@ int main(int argc, char** argv) {
     return parsed.exit_code;
   }
   const Config& config = *parsed.config;
-  setup_logging(config.log_level, config.log_format);
-
-  // Block the stop signals in every thread; one thread waits for them.
+  // Block the stop signals in every thread (so before any is started, spdlog's
+  // flusher included); one thread waits for them.
   sigset_t stop_signals;
   sigemptyset(&stop_signals);
   sigaddset(&stop_signals, SIGINT);
   sigaddset(&stop_signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
   std::signal(SIGPIPE, SIG_IGN);
+  setup_logging(config.log_level, config.log_format);
+
 
   try {
     aerocalc::api::Api api;

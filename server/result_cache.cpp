@@ -48,6 +48,7 @@ constexpr std::string_view kOldest = "SELECT id, size FROM cache ORDER BY last_u
 constexpr std::string_view kDelete = "DELETE FROM cache WHERE id = ?1";  // the trigger deletes the body
 constexpr std::string_view kSum = "SELECT COALESCE(SUM(size), 0) FROM cache";
 constexpr std::string_view kClear = "DELETE FROM cache";
+constexpr std::string_view kNewest = "SELECT COALESCE(MAX(last_used), 0) FROM cache";
 
 using Recency = std::unordered_map<std::string, std::int64_t>;
 
@@ -294,6 +295,16 @@ ResultCache::ResultCache(std::shared_ptr<Database> database, const Options& opti
   {
     auto lease = s.db->acquire();
     f.rc = Impl::sum_sizes(lease, bytes);
+    if (f.rc == SQLITE_OK) {
+      // Continue the timestamps after the newest stored one, so that LRU order
+      // survives a clock set back between runs.
+      auto q = lease.query(kNewest);
+      f.rc = q.step();
+      if (f.rc == SQLITE_ROW) {
+        s.last_tick = q.int64(0);
+        f.rc = SQLITE_OK;
+      }
+    }
     if (f.rc != SQLITE_OK) f.message = lease.last_message();
   }
   if (f.rc != SQLITE_OK) {

@@ -8,6 +8,7 @@ function(aerocalc_add_test name)
   cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main Threads::Threads)
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support")
   target_compile_definitions(${name} PRIVATE
     AEROCALC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     AEROCALC_SERVER_BINARY="$<TARGET_FILE:aerocalc-server>")

@@ -58,6 +58,10 @@ json parse_json_body(std::string_view body) {
       detail += ": JSON has no NaN or Infinity; send finite numbers";
     throw ApiError(400, status_title(400), detail + ".",
                    {{"", std::string("parse error at byte ") + std::to_string(e.byte)}});
+  } catch (const json::out_of_range&) {
+    // nlohmann refuses numbers beyond a double's range (1e999) while parsing.
+    throw ApiError(400, status_title(400),
+                   "The request body has a number too large for a double (above 1.8e308); send finite numbers.");
   }
   require_finite_numbers(document);
   return document;

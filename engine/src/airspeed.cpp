@@ -150,6 +150,11 @@ Airspeeds from(double speed, Kind kind, const atmosphere::State& air) {
       throw Error("unknown airspeed kind; use true, equivalent or calibrated", "kind");
   }
   out.dynamic_pressure = 0.5 * air.density * out.true_airspeed * out.true_airspeed;  // q
+  if (!(std::isfinite(out.true_airspeed) && std::isfinite(out.calibrated_airspeed) &&
+        std::isfinite(out.impact_pressure) && std::isfinite(out.dynamic_pressure))) {
+    throw Error("velocity " + number(speed) + " m/s is too large to convert at this altitude",
+                "velocity");
+  }
   return out;
 }
 

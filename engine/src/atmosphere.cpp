@@ -18,7 +18,10 @@
 // R differs by 6.9e-7 relative and g0/R (the only combination in H 2.26) by
 // 1.8e-7 relative, which moves the pressure by 1.8e-7 * ln(p_sl/p) relative,
 // at most 2.3e-6 at 86 km. tests/engine/atmosphere_test.cpp carries that
-// difference in its tolerance against the 1976 table.
+// difference in its tolerance against the 1976 table. (The handbook's g0 is
+// 5.1e-7 below the conventional 9.80665; with its R = 101325/(1.225 * 288.15)
+// the pair still reproduces the 1976 g0/R to 1.8e-7, so neither is changed
+// alone.)
 
 namespace aerocalc::atmosphere {
 namespace {
@@ -120,7 +123,8 @@ Table build(const char* name, const LayerDefinition* layers, int count, double t
   return t;
 }
 
-// Table 2.1 (the 1962 US Standard Atmosphere), lapse rates converted to K/m.
+// Table 2.1 (the 1962 US Standard Atmosphere), lapse rates converted to K/m;
+// the first layer is extended down to -5000 m with its own lapse rate.
 constexpr LayerDefinition kHandbookLayers[] = {
     {0.0, 288.150, -6.5e-3},    {11000.0, 216.650, 0.0},    {20000.0, 216.650, 1.0e-3},
     {32000.0, 228.650, 2.8e-3}, {47000.0, 270.650, 0.0},    {52000.0, 270.650, -2.0e-3},
@@ -137,7 +141,7 @@ constexpr LayerDefinition kUs1976Layers[] = {
 };
 // The 1976 model ends at 86 km geometric; the document rounds its
 // geopotential to 84.8520 km. Taking the top as the exact image of 86,000 m
-// under H 2.22 (84,852.048 m) keeps 86 km geometric inside the model.
+// under H 2.22 (84,852.046 m) keeps 86 km geometric inside the model.
 constexpr double kUs1976TopGeometric = 86000.0;
 constexpr double kUs1976Top = kEarthRadius * kUs1976TopGeometric / (kEarthRadius + kUs1976TopGeometric);
 
@@ -182,6 +186,20 @@ std::string number(double value) {
   return buffer;
 }
 
+// A range limit for a message, to 8 significant figures, rounded towards the
+// inside of the range (`up` for a lower limit) so that the printed number is
+// itself accepted.
+std::string limit(double value, bool up) {
+  if (value == 0.0 || !std::isfinite(value)) return number(value);
+  const double scale = std::pow(10.0, std::floor(std::log10(std::abs(value))) - 7.0);
+  const double rounded = (up ? std::ceil(value / scale) : std::floor(value / scale)) * scale;
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.8g", rounded);
+  return buffer;
+}
+std::string lower_limit(double value) { return limit(value, true); }
+std::string upper_limit(double value) { return limit(value, false); }
+
 // Geometric <-> geopotential without checks (H 2.22).
 inline double to_geopotential(double h) { return kEarthRadius * h / (kEarthRadius + h); }
 inline double to_geometric(double z) { return kEarthRadius * z / (kEarthRadius - z); }
@@ -193,7 +211,7 @@ void check_offset(double dt, const Table& t) {
   }
   if (std::abs(dt) > kMaxTemperatureOffset) {
     throw Error("temperature_offset " + number(dt) + " K is outside -" +
-                    number(kMaxTemperatureOffset) + " to " + number(kMaxTemperatureOffset) +
+                    number(kMaxTemperatureOffset) + " to +" + number(kMaxTemperatureOffset) +
                     " K; hot- and cold-day offsets beyond that are not physical",
                 "temperature_offset");
   }
@@ -213,10 +231,10 @@ void check_altitude(const Table& t, double z, double given, bool geometric) {
   if (z >= t.bottom && z <= t.top) return;
   const char* kind = geometric ? " m geometric" : " m geopotential";
   const std::string range =
-      geometric ? number(to_geometric(t.bottom)) + " to " + number(to_geometric(t.top)) +
-                      " m geometric (" + number(t.bottom) + " to " + number(t.top) +
+      geometric ? lower_limit(to_geometric(t.bottom)) + " to " + upper_limit(to_geometric(t.top)) +
+                      " m geometric (" + lower_limit(t.bottom) + " to " + upper_limit(t.top) +
                       " m geopotential)"
-                : number(t.bottom) + " to " + number(t.top) + " m geopotential";
+                : lower_limit(t.bottom) + " to " + upper_limit(t.top) + " m geopotential";
   std::string message = "altitude " + number(given) + kind;
   if (z < t.bottom) {
     message += " is below the bottom of the " + std::string(t.name) + " model; it covers " +
@@ -226,7 +244,7 @@ void check_altitude(const Table& t, double z, double given, bool geometric) {
     const Table& other = &t == &table(Model::Handbook) ? table(Model::US1976) : table(Model::Handbook);
     if (z <= other.top) {
       message += "; use model " + std::string(other.name) + " (up to " +
-                 number(geometric ? to_geometric(other.top) : other.top) + kind +
+                 upper_limit(geometric ? to_geometric(other.top) : other.top) + kind +
                  ") or a lower altitude";
     } else {
       message += "; use a lower altitude";
@@ -237,7 +255,7 @@ void check_altitude(const Table& t, double z, double given, bool geometric) {
 
 void check_finite_altitude(double value, const char* kind) {
   if (!std::isfinite(value)) {
-    throw Error(std::string("altitude must be a finite number of metres ") + kind + " (got " +
+    throw Error(std::string("altitude (") + kind + ") must be a finite number of metres (got " +
                     number(value) + ")",
                 "altitude");
   }
@@ -337,9 +355,9 @@ double geopotential_pressure_altitude(double pressure, Model model) {
   }
   if (pressure > t.bottom_pressure || pressure < t.top_pressure) {
     throw Error("pressure " + number(pressure) + " Pa is outside the " + std::string(t.name) +
-                    " model, which covers " + number(t.top_pressure) + " to " +
-                    number(t.bottom_pressure) + " Pa (geopotential " + number(t.top) + " to " +
-                    number(t.bottom) + " m)",
+                    " model, which covers " + lower_limit(t.top_pressure) + " to " +
+                    upper_limit(t.bottom_pressure) + " Pa (geopotential " + upper_limit(t.top) +
+                    " down to " + lower_limit(t.bottom) + " m)",
                 "pressure");
   }
   // Base pressures decrease with the layer index.
@@ -368,8 +386,9 @@ double geopotential_density_altitude(double density, Model model, double tempera
   if (density > rho_bottom || density < rho_top) {
     throw Error("density " + number(density) + " kg/m^3 is outside the " + std::string(t.name) +
                     " model at temperature_offset " + number(dt) + " K, which covers " +
-                    number(rho_top) + " to " + number(rho_bottom) + " kg/m^3 (geopotential " +
-                    number(t.top) + " to " + number(t.bottom) + " m)",
+                    lower_limit(rho_top) + " to " + upper_limit(rho_bottom) +
+                    " kg/m^3 (geopotential " + upper_limit(t.top) + " down to " +
+                    lower_limit(t.bottom) + " m)",
                 "density");
   }
   // Density (H 2.27 with the shifted temperature) decreases strictly with

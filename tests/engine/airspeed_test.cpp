@@ -223,6 +223,7 @@ TEST(Airspeed, Errors) {
     expect_error([&] { air::reynolds_number(10.0, bad, sl); }, "length");
     expect_error([&] { air::reynolds_number(bad, 1.0, sl); }, "velocity");
   }
+  expect_error([&] { air::from(1e300, Kind::Calibrated, sl); }, "velocity");
   State broken = sl;
   broken.pressure = 0.0;
   expect_error([&] { air::from(10.0, Kind::True, broken); }, "atmosphere");

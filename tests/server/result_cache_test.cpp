@@ -390,7 +390,7 @@ TEST(ResultCache, FileNotWritableByTheServiceUserIsOpenedReadOnly) {
   EXPECT_EQ(read_bytes(path), before);
 }
 
-// A directory the service user may not enter (0700, owned by root).
+// A directory the service user may not enter (mode 0000).
 TEST(ResultCache, PermissionDeniedDisablesTheCache) {
   TempDir dir;
   const std::string path = dir.file("cache.db");
@@ -398,7 +398,7 @@ TEST(ResultCache, PermissionDeniedDisablesTheCache) {
     ResultCache writer(options_for(path));
     writer.store("k", "/r", "v");
   }
-  ASSERT_EQ(::chmod(dir.path().c_str(), 0700), 0);
+  ASSERT_EQ(::chmod(dir.path().c_str(), 0000), 0);
   expect_as_unprivileged([&] {
     ResultCache cache(options_for(path));
     std::cerr << "status: " << cache.status() << "\n";
@@ -408,6 +408,7 @@ TEST(ResultCache, PermissionDeniedDisablesTheCache) {
     cache.store("k", "/r", "v");
     return true;
   });
+  ::chmod(dir.path().c_str(), 0700);  // so that TempDir can remove it when not root
 }
 
 TEST(ResultCache, CorruptFileDisablesTheCacheAndIsLeftUntouched) {
@@ -540,6 +541,11 @@ TEST(ResultCache, LockHeldByAnotherProcessIsAbsorbed) {
       << cache.status();
   EXPECT_EQ(cache.find("k"), "v");  // WAL: readers are not blocked by the writer
   EXPECT_FALSE(cache.find("k2").has_value());
+
+  // Opening an up-to-date file takes no write lock, so it does not wait.
+  ResultCache second(o);
+  EXPECT_EQ(second.status(), "ok");
+  EXPECT_EQ(second.find("k"), "v");
 
   ASSERT_EQ(sqlite3_exec(other, "COMMIT", nullptr, nullptr, nullptr), SQLITE_OK);
   sqlite3_close(other);

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+
+#include <gtest/gtest.h>
+#include <httplib.h>
+#include <nlohmann/json.hpp>
+
+#include "server_process.hpp"
+
+namespace aerocalc::testing {
+
+using nlohmann::json;
+
+inline httplib::Result post_json(httplib::Client& c, const std::string& path, const std::string& body,
+                                 httplib::Headers headers = {}) {
+  return c.Post(path.c_str(), headers, body, "application/json");
+}
+
+inline httplib::Result post_json(httplib::Client&& c, const std::string& path, const std::string& body,
+                                 httplib::Headers headers = {}) {
+  return post_json(c, path, body, std::move(headers));
+}
+
+inline json body_json(const httplib::Result& r) { return json::parse(r->body); }
+
+/// The response is RFC 9457 problem+json with `status`; when `pointer` is
+/// given, one of errors[] points there. Returns the document.
+inline json expect_problem(const httplib::Result& r, int status, const std::string& pointer = "<none>") {
+  EXPECT_TRUE(r) << "no response";
+  if (!r) return {};
+  EXPECT_EQ(r->status, status) << r->body;
+  EXPECT_EQ(r->get_header_value("Content-Type"), "application/problem+json") << r->body;
+  json doc = json::parse(r->body, nullptr, false);
+  EXPECT_FALSE(doc.is_discarded()) << r->body;
+  if (doc.is_discarded()) return {};
+  EXPECT_EQ(doc.value("status", 0), status);
+  EXPECT_TRUE(doc.contains("type") && doc.contains("title") && doc.contains("detail")) << r->body;
+  EXPECT_FALSE(doc.value("detail", "").empty());
+  if (pointer != "<none>") {
+    bool found = false;
+    for (const auto& e : doc.value("errors", json::array())) {
+      found = found || e.value("pointer", "?") == pointer;
+      EXPECT_FALSE(e.value("message", "").empty()) << r->body;
+    }
+    EXPECT_TRUE(found) << "no error points at '" << pointer << "': " << r->body;
+  }
+  return doc;
+}
+
+/// The server still answers a good request correctly.
+inline void expect_still_serving(ServerProcess& server) {
+  auto c = server.client();
+  auto r = c.Get("/v1/atmosphere?altitude=0");
+  ASSERT_TRUE(r) << "server stopped answering";
+  ASSERT_EQ(r->status, 200) << r->body;
+  EXPECT_DOUBLE_EQ(body_json(r)["pressure"].get<double>(), 101325.0);
+  EXPECT_TRUE(server.alive());
+}
+
+}  // namespace aerocalc::testing
