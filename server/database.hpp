@@ -59,7 +59,7 @@ class Database {
     int busy_timeout_ms = 5000;
     std::int64_t max_page_count = 0;  ///< 0 = SQLite's default; small values simulate a full disk
     bool read_only = false;           ///< open with SQLITE_OPEN_READONLY (no migrations)
-    /// Schema steps to apply; empty = this build's list (migrations()).
+    /// Schema steps to apply; empty = this build's list (builtin_migrations()).
     std::span<const Migration> migrations = {};
   };
 

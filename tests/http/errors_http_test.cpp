@@ -60,7 +60,7 @@ TEST_F(ErrorsHttp, WrongTypesPointAtTheField) {
 TEST_F(ErrorsHttp, MissingAndUnknownFieldsAreNamed) {
   post(R"({})", 422, "");
   json d = post(R"({"altitdue": 1000})", 422, "/altitdue");
-  EXPECT_NE(d.dump().find("did you mean 'altitude'"), std::string::npos) << d.dump();
+  EXPECT_NE(d.dump().find("Did you mean 'altitude'"), std::string::npos) << d.dump();
   post(R"({"altitude": 0, "modle": "us1976"})", 422, "/modle");
   post(R"({"altitude": 0, "pressure": 100})", 422, "");
   get("altitude=0&foo=1", 422, "/foo");
@@ -70,7 +70,7 @@ TEST_F(ErrorsHttp, MissingAndUnknownFieldsAreNamed) {
 TEST_F(ErrorsHttp, OutOfRangeAndImpossibleValues) {
   post(R"({"altitude": 95000})", 422, "/altitude");
   post(R"({"altitude": -6000})", 422, "/altitude");
-  post(R"({"altitude": [0, 1000, 90000, 5]})", 422, "/altitude/2");
+  post(R"({"altitude": [0, 1000, 92000, 5]})", 422, "/altitude/2");
   post(R"({"altitude": 87000, "model": "us1976"})", 422, "/altitude");
   post(R"({"altitude": 0, "temperature_offset": -300})", 422, "/temperature_offset");
   post(R"({"pressure": -5})", 422, "/pressure");

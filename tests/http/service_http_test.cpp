@@ -82,12 +82,19 @@ TEST_F(ServiceHttp, MetricsCountRequestsByRouteAndStatus) {
   auto c = server.client();
   for (int i = 0; i < 3; ++i) c.Get("/v1/atmosphere?altitude=0");
   c.Get("/v1/atmosphere?altitude=abc");
-  const std::string m = c.Get("/metrics")->body;
+  // A request is counted once its response is written, so the count may
+  // trail the client by a moment: poll.
+  std::string m;
+  for (int attempt = 0; attempt < 200; ++attempt) {
+    m = c.Get("/metrics")->body;
+    if (m.find(R"(aerocalc_request_duration_seconds_count{route="atmosphere"} 4)") != std::string::npos) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   EXPECT_NE(m.find(R"(aerocalc_requests_total{route="atmosphere",method="GET",status="200"} 3)"), std::string::npos) << m;
   EXPECT_NE(m.find(R"(aerocalc_requests_total{route="atmosphere",method="GET",status="422"} 1)"), std::string::npos) << m;
   EXPECT_NE(m.find(R"(aerocalc_request_duration_seconds_count{route="atmosphere"} 4)"), std::string::npos) << m;
   EXPECT_NE(m.find(R"(aerocalc_request_duration_seconds_bucket{route="atmosphere",le="+Inf"} 4)"), std::string::npos);
-  EXPECT_NE(m.find("aerocalc_requests_in_flight 1"), std::string::npos) << m;  // this very request
+  EXPECT_NE(m.find("aerocalc_requests_in_flight 1\n"), std::string::npos) << m;  // this very request
   EXPECT_NE(m.find("aerocalc_cache_hits_total 0"), std::string::npos);
 }
 
