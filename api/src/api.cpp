@@ -3,6 +3,7 @@
 
 #include "aerocalc/error.hpp"
 #include "aerocalc/version.hpp"
+#include "aerocalc/api/json_writer.hpp"
 #include "aerocalc/api/problem.hpp"
 #include "route_families.hpp"
 
@@ -94,7 +95,7 @@ json Api::prepare(const Route& route, json request) const {
 }
 
 std::string Api::cache_key_material(const Route& route, const json& input, Format format) const {
-  return route.name + '\n' + (format == Format::Csv ? "csv" : "json") + '\n' + canonical(input).dump() +
+  return route.name + '\n' + (format == Format::Csv ? "csv" : "json") + '\n' + to_json_text(canonical(input)) +
          '\n' + kEngineVersion;
 }
 
@@ -111,7 +112,7 @@ std::string Api::render(const Route& route, const json& input, Format format) co
   meta["engine_version"] = kEngineVersion;
   if (input.contains("units")) meta["units"] = input["units"];
   if (format == Format::Csv && route.to_csv) return route.to_csv(body);
-  return body.dump();
+  return to_json_text(body);
 }
 
 }  // namespace aerocalc::api

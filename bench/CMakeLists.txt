@@ -1,0 +1,9 @@
+# SPDX-License-Identifier: MIT
+# Built only with -DAEROCALC_BUILD_BENCH=ON. See bench/README.md.
+find_package(benchmark REQUIRED)
+
+add_executable(atmosphere_bench atmosphere_bench.cpp)
+target_link_libraries(atmosphere_bench PRIVATE aerocalc_engine benchmark::benchmark)
+
+add_executable(pipeline_bench pipeline_bench.cpp)
+target_link_libraries(pipeline_bench PRIVATE aerocalc_server_lib benchmark::benchmark)
