@@ -115,16 +115,9 @@ std::string usage() {
 }
 
 ParsedConfig parse_config(const std::vector<std::string>& args, const std::vector<std::string>& environment) {
-  Config config;
-  std::map<std::string, std::string> env;
-  for (const auto& entry : environment)
-    if (auto eq = entry.find('='); eq != std::string::npos) env[entry.substr(0, eq)] = entry.substr(eq + 1);
-
-  for (const auto& o : options()) {
-    auto it = env.find(o.env);
-    if (it != env.end() && !o.set(config, it->second))
-      return {std::nullopt, 2, "aerocalc-server: invalid value '" + it->second + "' for " + o.env + ": " + o.help + "\n"};
-  }
+  // Read the flags first, so that an environment variable a flag overrides is
+  // not even checked; an empty variable counts as unset.
+  std::vector<std::pair<const Option*, std::string>> given;
   for (std::size_t i = 0; i < args.size(); ++i) {
     std::string flag = args[i], value;
     bool has_value = false;
@@ -139,9 +132,23 @@ ParsedConfig parse_config(const std::vector<std::string>& args, const std::vecto
       if (i + 1 >= args.size()) return {std::nullopt, 2, "aerocalc-server: " + flag + " needs a value: " + o->help + "\n"};
       value = args[++i];
     }
-    if (!o->set(config, value))
-      return {std::nullopt, 2, "aerocalc-server: invalid value '" + value + "' for " + flag + ": " + o->help + "\n"};
+    given.emplace_back(o, value);
   }
+
+  Config config;
+  std::map<std::string, std::string> env;
+  for (const auto& entry : environment)
+    if (auto eq = entry.find('='); eq != std::string::npos) env[entry.substr(0, eq)] = entry.substr(eq + 1);
+  for (const auto& o : options()) {
+    auto it = env.find(o.env);
+    const bool overridden = std::any_of(given.begin(), given.end(), [&](const auto& g) { return g.first == &o; });
+    if (it == env.end() || it->second.empty() || overridden) continue;
+    if (!o.set(config, it->second))
+      return {std::nullopt, 2, "aerocalc-server: invalid value '" + it->second + "' for " + o.env + ": " + o.help + "\n"};
+  }
+  for (const auto& [o, value] : given)
+    if (!o->set(config, value))
+      return {std::nullopt, 2, "aerocalc-server: invalid value '" + value + "' for " + o->flag + ": " + o->help + "\n"};
   return {config, 0, {}};
 }
 

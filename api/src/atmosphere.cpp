@@ -16,8 +16,12 @@ namespace {
 using nlohmann::json;
 namespace atm = aerocalc::atmosphere;
 
-// Below this many evaluations computing is cheaper than a cache lookup
-// (bench/README.md: ~0.2 us per evaluation vs ~20 us per SQLite hit).
+// Requests with fewer evaluations than this bypass the cache. From
+// bench/pipeline_bench (bench/README.md): computing and serializing costs
+// ~8 us for 1 altitude, ~60 us for 64 and ~300 us for 256; a hit (key + SQLite
+// read) ~11, ~23 and ~52 us; a miss adds a store of 150-400 us. A scalar is
+// cheaper to compute than to look up; at 256 a cache pays for itself once
+// about half of the requests repeat, which is where we put the line.
 constexpr std::size_t kCacheFromElements = 256;
 
 // Output columns in response order, with their quantities (for units and CSV).

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "aerocalc/api/json_input.hpp"
 
+#include <cctype>
 #include <charconv>
+#include <cstdlib>
 #include <cmath>
 #include <vector>
 
@@ -12,11 +14,19 @@ namespace {
 
 using nlohmann::json;
 
-bool mentions_non_finite_literal(std::string_view body, std::size_t at) {
-  const std::size_t from = at > 16 ? at - 16 : 0;
-  const std::string_view near = body.substr(from, 32);
-  return near.find("NaN") != std::string_view::npos || near.find("nan") != std::string_view::npos ||
-         near.find("Infinity") != std::string_view::npos || near.find("inf") != std::string_view::npos;
+// Whether the bare word at the parse error (nlohmann's 1-based byte) is a
+// JavaScript-style NaN or Infinity, which JSON does not have.
+bool is_non_finite_literal(std::string_view body, std::size_t byte) {
+  auto is_word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; };
+  std::size_t at = byte > 0 ? byte - 1 : 0;
+  if (at >= body.size()) at = body.empty() ? 0 : body.size() - 1;
+  std::size_t begin = at, end = at;
+  while (begin > 0 && is_word(body[begin - 1])) --begin;
+  while (end < body.size() && is_word(body[end])) ++end;
+  if (begin > 0 && body[begin - 1] == '"') return false;  // inside a string
+  std::string word(body.substr(begin, end - begin));
+  for (auto& c : word) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return word == "nan" || word == "infinity" || word == "inf";
 }
 
 void collect_non_finite(const json& node, const std::string& pointer, std::vector<FieldError>& out) {
@@ -35,10 +45,15 @@ bool parse_number(const std::string& text, double& value) {
   if (text.empty()) return false;
   const char* begin = text.data();
   const char* end = begin + text.size();
-  if (*begin == '+') ++begin;
+  if (*begin == '+') {
+    ++begin;
+    if (begin == end || *begin == '+' || *begin == '-') return false;  // "+-5" is no number
+  }
   auto [ptr, ec] = std::from_chars(begin, end, value);
   if (ec == std::errc::result_out_of_range) {
-    value = HUGE_VAL;  // "1e999": a number, but not a finite one
+    // from_chars leaves `value` alone: strtod says overflow (HUGE_VAL, "1e999",
+    // not finite) or underflow (0 or a subnormal, "1e-999", a fine number).
+    value = std::strtod(std::string(begin, end).c_str(), nullptr);
     return ptr == end;
   }
   return ec == std::errc() && ptr == end;
@@ -54,7 +69,7 @@ json parse_json_body(std::string_view body) {
     document = json::parse(body);
   } catch (const json::parse_error& e) {
     std::string detail = "The request body is not valid JSON (byte " + std::to_string(e.byte) + ")";
-    if (mentions_non_finite_literal(body, e.byte))
+    if (is_non_finite_literal(body, e.byte))
       detail += ": JSON has no NaN or Infinity; send finite numbers";
     throw ApiError(400, status_title(400), detail + ".",
                    {{"", std::string("parse error at byte ") + std::to_string(e.byte)}});

@@ -30,6 +30,10 @@ void write_double(std::string& out, double v) {
     out += "null";
     return;
   }
+  if (v == 0.0 && std::signbit(v)) {
+    out += "-0.0";  // to_chars gives "-0", which parsers read as the integer 0
+    return;
+  }
   char buffer[32];
   auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
   out.append(buffer, end);

@@ -5,6 +5,8 @@
 #include <array>
 #include <string_view>
 
+#include "aerocalc/api/json_writer.hpp"
+
 namespace aerocalc::api {
 namespace {
 
@@ -217,9 +219,16 @@ FieldError describe(const json& schema, const json& instance, const RawSchemaErr
                                     ? "must not be empty"
                                     : "must have at least " + (*node)["minItems"].dump() + " elements"};
   if (starts_with(d, "Expected number ")) {
-    std::string bound = d.substr(std::string_view("Expected number ").size());
-    if (!bound.empty() && bound.back() == '.') bound.pop_back();
-    return {pointer_of(tokens), "must be " + bound + (value ? " (got " + value->dump() + ")" : "")};
+    // valijson prints the bound with std::to_string ("-100.000000"): take it from the schema.
+    std::string relation = d.substr(std::string_view("Expected number ").size());
+    relation = relation.substr(0, relation.find_first_of("-0123456789"));
+    while (!relation.empty() && relation.back() == ' ') relation.pop_back();
+    const char* keyword = relation == "greater than or equal to" ? "minimum"
+                          : relation == "greater than"           ? "exclusiveMinimum"
+                          : relation == "less than or equal to"  ? "maximum"
+                                                                 : "exclusiveMaximum";
+    const std::string bound = node && node->contains(keyword) ? to_json_text((*node)[keyword]) : "the bound";
+    return {pointer_of(tokens), "must be " + relation + " " + bound + (value ? " (got " + to_json_text(*value) + ")" : "")};
   }
   if (starts_with(d, "Failed to validate against any child schemas allowed by oneOf") ||
       starts_with(d, "Failed to validate against exactly one child schema")) {
@@ -241,7 +250,6 @@ std::vector<FieldError> describe_schema_errors(const json& schema, const json& i
       return o.pointer == e.pointer && o.message == e.message;
     });
     if (!seen) out.push_back(std::move(e));
-    if (out.size() >= max_errors) break;
   }
   if (out.empty() && !raw.empty()) out.push_back(describe(schema, instance, raw.front()));
   // "give exactly one of: a, b" already says that a and b are each optional.
@@ -253,6 +261,7 @@ std::vector<FieldError> describe_schema_errors(const json& schema, const json& i
              o.message.find(e.pointer.substr(slash + 1)) != std::string::npos;
     });
     if (!covered) kept.push_back(e);
+    if (kept.size() >= max_errors) break;
   }
   return kept;
 }

@@ -78,17 +78,20 @@ TEST_F(AtmosphereHttp, EnglishEqualsSiConverted) {
   auto c = server.client();
   const json si = body_json(c.Get("/v1/atmosphere?altitude=3048,9144&velocity=100"));
   const json en = body_json(c.Get("/v1/atmosphere?altitude=10000,30000&velocity=328.0839895013123&units=English"));
-  // Table 2.2 factors.
+  // Table 2.2, from the definitions ft = 0.3048 m and lbf = 4.4482216152605 N
+  // (the table's printed pressure and density factors are wrong from the 9th
+  // figure: engine/include/aerocalc/constants.hpp).
+  const double ft = 0.3048, lbf = 4.4482216152605;
   const std::vector<std::pair<std::string, double>> factors = {
-      {"geometric_altitude", 1 / 0.3048},        {"geopotential_altitude", 1 / 0.3048},
-      {"temperature", 1.8},                      {"pressure", 0.020885434304801722},
-      {"density", 0.00194032032363104},          {"speed_of_sound", 1 / 0.3048},
-      {"dynamic_viscosity", 1 / 47.88025898},    {"kinematic_viscosity", 1 / (0.3048 * 0.3048)},
-      {"gravity", 1 / 0.3048},                   {"theta", 1.0},
+      {"geometric_altitude", 1 / ft},            {"geopotential_altitude", 1 / ft},
+      {"temperature", 1.8},                      {"pressure", ft * ft / lbf},
+      {"density", ft * ft * ft * ft / lbf},      {"speed_of_sound", 1 / ft},
+      {"dynamic_viscosity", ft * ft / lbf},      {"kinematic_viscosity", 1 / (ft * ft)},
+      {"gravity", 1 / ft},                       {"theta", 1.0},
       {"delta", 1.0},                            {"sigma", 1.0},
-      {"true_airspeed", 1 / 0.3048},             {"calibrated_airspeed", 1 / 0.3048},
-      {"equivalent_airspeed", 1 / 0.3048},       {"mach", 1.0},
-      {"dynamic_pressure", 0.020885434304801722}};
+      {"true_airspeed", 1 / ft},                 {"calibrated_airspeed", 1 / ft},
+      {"equivalent_airspeed", 1 / ft},           {"mach", 1.0},
+      {"dynamic_pressure", ft * ft / lbf}};
   for (const auto& [field, factor] : factors)
     for (int i = 0; i < 2; ++i)
       EXPECT_NEAR(en[field][i].get<double>(), si[field][i].get<double>() * factor,

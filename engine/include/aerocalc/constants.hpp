@@ -27,11 +27,24 @@ inline constexpr double kSutherlandReferenceViscosity = 0.00001716;  // mu_0 [kg
 inline constexpr double kSutherlandReferenceTemperature = 273.15;    // T_0 [K]
 inline constexpr double kSutherlandConstant = 110.4;                 // C_S [K]
 
-// Table 2.2: SI to English conversion factors (divide or multiply as noted).
-inline constexpr double kMetersPerFoot = 0.3048;                     // ft = m / 0.3048
-inline constexpr double kRankinePerKelvin = 1.8;                     // R = K * 1.8
-inline constexpr double kPsfPerPascal = 0.020885434304801722;        // lbf/ft^2 = Pa * this
-inline constexpr double kSlugPerFt3PerKgPerM3 = 0.00194032032363104; // slug/ft^3 = kg/m^3 * this
-inline constexpr double kPascalSecondPerSlugPerFtS = 47.88025898;    // slug/(ft s) = Pa s / this
+// Table 2.2: SI to English conversion. The foot and the pound-force are exact
+// by definition (international yard and pound agreement, 1959):
+// 1 ft = 0.3048 m, 1 lbf = 4.4482216152605 N, so 1 slug = 1 lbf s^2/ft.
+inline constexpr double kMetersPerFoot = 0.3048;
+inline constexpr double kNewtonsPerPoundForce = 4.4482216152605;
+inline constexpr double kRankinePerKelvin = 1.8;  // R = K * 1.8 (H 2.11-2.13)
+// Table 2.2 prints the pressure and density factors to 17 figures, but they
+// are wrong from the 9th: 0.3048^2 / 4.4482216152605 = 0.020885434233150
+// (printed 0.020885434304801722, 3.4e-9 high) and 0.3048^3 / 14.593902937206
+// = 0.0019403203319798 (printed 0.00194032032363104, 4.3e-9 low); with the
+// printed values q = rho V^2 / 2 fails by 7.7e-9 between converted English
+// quantities. We derive every factor from the definitions instead
+// (tests/api/units_test.cpp checks them against the definitions and the
+// printed table to its correct figures).
+inline constexpr double kPsfPerPascal = kMetersPerFoot * kMetersPerFoot / kNewtonsPerPoundForce;
+inline constexpr double kSlugPerFt3PerKgPerM3 =
+    kMetersPerFoot * kMetersPerFoot * kMetersPerFoot * kMetersPerFoot / kNewtonsPerPoundForce;
+// slug/(ft s) = Pa s / this; Table 2.2 prints 47.88025898 (correct to its 10 figures).
+inline constexpr double kPascalSecondPerSlugPerFtS = kNewtonsPerPoundForce / (kMetersPerFoot * kMetersPerFoot);
 
 }  // namespace aerocalc::constants

@@ -11,9 +11,9 @@
 // that say what is wrong and where.
 namespace aerocalc::api {
 
-/// Parse a request body. Throws ApiError 400 for an empty body or malformed
-/// JSON (naming the byte offset and, for NaN/Infinity, why), and ApiError 422
-/// for numbers that do not fit a double (1e999) with their pointers.
+/// Parse a request body. Throws ApiError 400 for an empty body, malformed
+/// JSON (naming the byte offset and, for NaN/Infinity, why) and numbers that
+/// do not fit a double (1e999: the parser refuses them, so no pointer).
 nlohmann::json parse_json_body(std::string_view body);
 
 /// Query parameters → a request document: "1000" becomes a number,
