@@ -4,7 +4,9 @@
 #include <memory>
 
 #include <nlohmann/json.hpp>
+#include <spdlog/async.h>
 #include <spdlog/pattern_formatter.h>
+#include <spdlog/sinks/base_sink.h>
 #include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -25,12 +27,42 @@ class JsonEscapedMessage : public spdlog::custom_flag_formatter {
   std::unique_ptr<custom_flag_formatter> clone() const override { return std::make_unique<JsonEscapedMessage>(); }
 };
 
-// Each logger gets its own sink: in spdlog the formatter belongs to the sink.
-std::shared_ptr<spdlog::logger> make_logger(const std::string& name, const std::string& pattern) {
-  auto logger = std::make_shared<spdlog::logger>(name, std::make_shared<spdlog::sinks::stdout_sink_mt>());
+// stdout through stdio's buffer, flushed by flush() (spdlog's periodic
+// flusher) instead of after every line as spdlog's stdout sinks do: a write
+// syscall per request under one mutex costs the whole server latency
+// (bench/README.md, --access-log false vs true). Used from the single async
+// logging thread only, hence no mutex.
+class BufferedStdoutSink : public spdlog::sinks::base_sink<spdlog::details::null_mutex> {
+ protected:
+  void sink_it_(const spdlog::details::log_msg& msg) override {
+    spdlog::memory_buf_t line;
+    formatter_->format(msg, line);
+    std::fwrite(line.data(), 1, line.size(), stdout);
+  }
+  void flush_() override { std::fflush(stdout); }
+};
+
+void set_pattern(spdlog::logger& logger, const std::string& pattern) {
   auto formatter = std::make_unique<spdlog::pattern_formatter>();
   formatter->add_flag<JsonEscapedMessage>('*').set_pattern(pattern);
-  logger->set_formatter(std::move(formatter));
+  logger.set_formatter(std::move(formatter));
+}
+
+// Service messages: few, written and flushed at once (tests and operators
+// read the "listening on" line the moment it is logged).
+std::shared_ptr<spdlog::logger> make_service_logger(const std::string& pattern) {
+  auto logger = std::make_shared<spdlog::logger>("aerocalc", std::make_shared<spdlog::sinks::stdout_sink_mt>());
+  set_pattern(*logger, pattern);
+  return logger;
+}
+
+// Access lines: one per request, handed to a background thread so a worker
+// only formats into a queue slot. The queue blocks when full rather than drop lines.
+std::shared_ptr<spdlog::logger> make_access_logger(const std::string& pattern) {
+  spdlog::init_thread_pool(16384, 1);
+  auto logger = std::make_shared<spdlog::async_logger>("access", std::make_shared<BufferedStdoutSink>(),
+                                                       spdlog::thread_pool(), spdlog::async_overflow_policy::block);
+  set_pattern(*logger, pattern);
   return logger;
 }
 
@@ -39,11 +71,11 @@ std::shared_ptr<spdlog::logger> make_logger(const std::string& name, const std::
 void setup_logging(const std::string& level, const std::string& format) {
   g_json = format == "json";
   const std::string time = "%Y-%m-%dT%H:%M:%S.%f%z";
-  auto service = make_logger("aerocalc",
+  auto service = make_service_logger(
                              g_json ? R"({"time":")" + time + R"(","level":"%l","message":"%*"})"
                                     : "[" + time + "] [%l] %v");
   // Access lines carry their own fields: in JSON mode %v is a list of members.
-  auto access = make_logger("access",
+  auto access = make_access_logger(
                             g_json ? R"({"time":")" + time + R"(","level":"%l","type":"access",%v})"
                                    : "[" + time + "] [access] %v");
   const auto lvl = spdlog::level::from_str(level);
@@ -71,6 +103,11 @@ void log_access(const AccessRecord& r) {
     access->info("{} {} {} {} {}us cache={} {}", r.request_id, r.method, r.path, r.status, r.microseconds, r.cache,
                  r.remote);
   }
+}
+
+void shutdown_logging() {
+  g_access.reset();
+  spdlog::shutdown();
 }
 
 }  // namespace aerocalc::server

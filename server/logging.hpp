@@ -23,4 +23,7 @@ struct AccessRecord {
 
 void log_access(const AccessRecord& record);
 
+/// Write out every queued line and stop the logging thread (at exit).
+void shutdown_logging();
+
 }  // namespace aerocalc::server

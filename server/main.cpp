@@ -64,9 +64,9 @@ int main(int argc, char** argv) {
     spdlog::info("stopped");
   } catch (const std::exception& e) {
     spdlog::critical("aerocalc-server cannot start: {}", e.what());
-    spdlog::default_logger()->flush();
+    shutdown_logging();
     return 1;
   }
-  spdlog::default_logger()->flush();
+  shutdown_logging();
   return 0;
 }
