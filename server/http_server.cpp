@@ -296,7 +296,7 @@ class HttpServer::Impl {
   }
 
   void answer_computation(const api::Route& route, const httplib::Request& req, httplib::Response& res) {
-    const bool csv = route.to_csv && header_has_token(req.get_header_value("Accept"), "text/csv");
+    const bool csv = route.offers_csv && header_has_token(req.get_header_value("Accept"), "text/csv");
     const api::Format format = csv ? api::Format::Csv : api::Format::Json;
     json request;
     if (route.takes_query()) {

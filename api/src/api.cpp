@@ -6,6 +6,7 @@
 #include "aerocalc/api/json_writer.hpp"
 #include "aerocalc/api/problem.hpp"
 #include "route_families.hpp"
+#include "tabular.hpp"
 
 namespace aerocalc::api {
 namespace {
@@ -100,19 +101,19 @@ std::string Api::cache_key_material(const Route& route, const json& input, Forma
 }
 
 std::string Api::render(const Route& route, const json& input, Format format) const {
-  json body;
+  Computed computed;
   try {
-    body = route.compute(input);
+    computed = route.compute(input);
   } catch (const aerocalc::Error& e) {
     // An engine error not pinned to an element by the handler: point at its field.
     const std::string pointer = e.field().empty() ? "" : "/" + pointer_token(e.field());
     throw invalid_request({{pointer, e.what()}});
   }
-  auto& meta = body["meta"];
+  auto& meta = computed.fields["meta"];
   meta["engine_version"] = kEngineVersion;
   if (input.contains("units")) meta["units"] = input["units"];
-  if (format == Format::Csv && route.to_csv) return route.to_csv(body);
-  return to_json_text(body);
+  if (format == Format::Csv && route.offers_csv) return render_csv(computed);
+  return render_json(computed);
 }
 
 }  // namespace aerocalc::api

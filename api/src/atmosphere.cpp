@@ -136,12 +136,12 @@ std::string element_pointer(const json& in, const std::string& field, std::size_
   return p;
 }
 
-json compute(const json& in) {
+Computed compute(const json& in) {
   const Query q = read_query(in);
   const bool with_speed = !q.velocity.empty();
   const std::size_t n = q.rows;
 
-  std::vector<Column> columns;
+  std::vector<SiColumn> columns;
   for (const auto& [name, quantity] : output_fields()) {
     if (!with_speed && name == "true_airspeed") break;
     if (name == "reynolds_number" && !q.length) continue;
@@ -173,8 +173,9 @@ json compute(const json& in) {
   }
   if (!errors.empty()) throw invalid_request(std::move(errors));
 
-  json body = json::object();
-  put_columns(body, columns, q.units, q.as_array);
+  Computed out;
+  out.rows_as_arrays = q.as_array;
+  for (auto& c : columns) out.columns.push_back(to_output(std::move(c), q.units));
 
   json equations = {"H 2.21", "H 2.22", "H 2.24", "H 2.26", "H 2.27", "H 2.28", "H 2.17"};
   if (q.model == atm::Model::Handbook) equations.push_back("H 2.29");
@@ -185,8 +186,8 @@ json compute(const json& in) {
     references.push_back("U.S. Standard Atmosphere, 1976 (NOAA-S/T 76-1562): Table 4 layers, eq. 51 viscosity");
   if (with_speed)
     references.push_back("NACA Report 1135 (1953): isentropic and Rayleigh pitot relations for calibrated airspeed");
-  body["meta"] = {{"model", in.at("model")}, {"equations", equations}, {"references", references}};
-  return body;
+  out.fields["meta"] = {{"model", in.at("model")}, {"equations", equations}, {"references", references}};
+  return out;
 }
 
 bool worth_caching(const json& in) {
@@ -194,11 +195,6 @@ bool worth_caching(const json& in) {
   for (const char* field : {"altitude", "pressure", "density", "velocity"})
     if (in.contains(field) && in[field].is_array()) n = std::max(n, in[field].size());
   return n >= kCacheFromElements;
-}
-
-std::string to_csv(const json& body) {
-  const UnitSystem units = parse_unit_system(body.at("meta").value("units", "SI"));
-  return columns_to_csv(body, output_fields(), units);
 }
 
 }  // namespace
@@ -216,7 +212,7 @@ void register_atmosphere_routes(Api& api) {
   route.response_schema = "atmosphere_response";
   route.compute = compute;
   route.worth_caching = worth_caching;
-  route.to_csv = to_csv;
+  route.offers_csv = true;
   route.method = "GET";
   api.add(route);
   route.method = "POST";

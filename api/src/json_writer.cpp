@@ -25,7 +25,9 @@ void write_string(std::string& out, const std::string& s) {
   out += json(s).dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
-void write_double(std::string& out, double v) {
+}  // namespace
+
+void append_json_number(std::string& out, double v) {
   if (!std::isfinite(v)) {
     out += "null";
     return;
@@ -38,6 +40,8 @@ void write_double(std::string& out, double v) {
   auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
   out.append(buffer, end);
 }
+
+namespace {
 
 void write(std::string& out, const json& v) {
   switch (v.type()) {
@@ -63,7 +67,7 @@ void write(std::string& out, const json& v) {
       out += ']';
       return;
     }
-    case json::value_t::number_float: write_double(out, v.get<double>()); return;
+    case json::value_t::number_float: append_json_number(out, v.get<double>()); return;
     case json::value_t::string: write_string(out, v.get_ref<const std::string&>()); return;
     default: out += v.dump(); return;  // integers, booleans, null
   }
@@ -88,5 +92,7 @@ std::string to_json_text(const json& value) {
   write(out, value);
   return out;
 }
+
+void append_json(std::string& out, const json& value) { write(out, value); }
 
 }  // namespace aerocalc::api

@@ -78,7 +78,7 @@ json operation(const Route& r, const Api& api) {
   json content = json::object();
   if (!r.response_schema.empty()) content[r.response_content_type] = {{"schema", ref(r.response_schema)}};
   else content[r.response_content_type] = json::object();
-  if (r.to_csv) content["text/csv"] = {{"schema", {{"type", "string"}}}};
+  if (r.offers_csv) content["text/csv"] = {{"schema", {{"type", "string"}}}};
   ok["content"] = content;
   json responses = problem_responses();
   responses["200"] = ok;

@@ -54,28 +54,15 @@ std::string pointer_of(const std::vector<std::string>& tokens) {
   return p;
 }
 
-const json* resolve(const json& root, const json* node) {
-  for (int depth = 0; node && node->is_object() && node->contains("$ref") && depth < 16; ++depth) {
-    const auto& ref = (*node)["$ref"];
-    if (!ref.is_string() || !starts_with(ref.get<std::string>(), "#")) return nullptr;
-    try {
-      node = &root.at(json::json_pointer(ref.get<std::string>().substr(1)));
-    } catch (const std::exception&) {
-      return nullptr;
-    }
-  }
-  return node;
-}
-
 // The schema node that describes the instance at `tokens`, or nullptr.
 const json* schema_at(const json& root, const json& instance, const std::vector<std::string>& tokens) {
-  const json* node = resolve(root, &root);
+  const json* node = resolve_local_ref(root, &root);
   const json* value = &instance;
   for (const auto& t : tokens) {
     if (!node || !node->is_object()) return nullptr;
     if (value && value->is_array()) {
       auto items = node->find("items");
-      node = items == node->end() ? nullptr : resolve(root, &*items);
+      node = items == node->end() ? nullptr : resolve_local_ref(root, &*items);
       std::size_t index = 0;
       try {
         index = std::stoul(t);
@@ -86,7 +73,7 @@ const json* schema_at(const json& root, const json& instance, const std::vector<
     } else {
       auto props = node->find("properties");
       if (props == node->end() || !props->contains(t)) return nullptr;
-      node = resolve(root, &(*props)[t]);
+      node = resolve_local_ref(root, &(*props)[t]);
       value = value && value->is_object() && value->contains(t) ? &(*value)[t] : nullptr;
     }
   }
@@ -238,6 +225,19 @@ FieldError describe(const json& schema, const json& instance, const RawSchemaErr
 }
 
 }  // namespace
+
+const json* resolve_local_ref(const json& root, const json* node) {
+  for (int depth = 0; node && node->is_object() && node->contains("$ref") && depth < 16; ++depth) {
+    const auto& ref = (*node)["$ref"];
+    if (!ref.is_string() || !starts_with(ref.get<std::string>(), "#")) return nullptr;
+    try {
+      node = &root.at(json::json_pointer(ref.get<std::string>().substr(1)));
+    } catch (const std::exception&) {
+      return nullptr;
+    }
+  }
+  return node;
+}
 
 std::vector<FieldError> describe_schema_errors(const json& schema, const json& instance,
                                                const std::vector<RawSchemaError>& raw,

@@ -17,6 +17,10 @@ struct RawSchemaError {
   std::string description;
 };
 
+/// Follow local "$ref"s ("#/definitions/x") from `node` within `root`;
+/// nullptr when one does not resolve.
+const nlohmann::json* resolve_local_ref(const nlohmann::json& root, const nlohmann::json* node);
+
 /// Turn valijson's failures into JSON pointers and sentences a person can act
 /// on, using the schema to say what was expected: wrapper failures ("failed
 /// to validate item #3") are dropped in favour of the specific ones beneath.

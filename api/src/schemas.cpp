@@ -15,10 +15,24 @@
 
 namespace aerocalc::api {
 
+namespace {
+
+// The defaults a schema gives, resolved once ($refs followed) so that applying
+// them per request is a few lookups.
+struct Defaults {
+  std::vector<std::pair<std::string, nlohmann::json>> values;
+  std::vector<std::pair<std::string, Defaults>> nested;  // properties that are objects with defaults inside
+};
+
+Defaults collect_defaults(const nlohmann::json& root, const nlohmann::json& schema, int depth = 0);
+
+}  // namespace
+
 struct SchemaRegistry::Entry {
   std::string name;
   nlohmann::json document;
   valijson::Schema schema;
+  Defaults defaults;
 };
 
 SchemaRegistry::SchemaRegistry() {
@@ -33,6 +47,7 @@ SchemaRegistry::SchemaRegistry() {
     } catch (const std::exception& e) {
       throw std::logic_error("schema '" + entry->name + "' is invalid: " + e.what());
     }
+    entry->defaults = collect_defaults(entry->document, entry->document);
     entries_.push_back(std::move(entry));
   }
 }
@@ -73,33 +88,28 @@ std::vector<FieldError> SchemaRegistry::validate(std::string_view name, const nl
 
 namespace {
 
-const nlohmann::json* resolve_ref(const nlohmann::json& root, const nlohmann::json* node) {
-  for (int depth = 0; node && node->is_object() && node->contains("$ref") && depth < 16; ++depth) {
-    const std::string ref = (*node)["$ref"].get<std::string>();
-    if (ref.rfind("#", 0) != 0) return nullptr;
-    try {
-      node = &root.at(nlohmann::json::json_pointer(ref.substr(1)));
-    } catch (const std::exception&) {
-      return nullptr;
-    }
+Defaults collect_defaults(const nlohmann::json& root, const nlohmann::json& schema, int depth) {
+  Defaults out;
+  const nlohmann::json* node = resolve_local_ref(root, &schema);
+  if (!node || !node->is_object() || depth > 16) return out;
+  auto props = node->find("properties");
+  if (props == node->end()) return out;
+  for (const auto& [key, sub] : props->items()) {
+    const nlohmann::json* prop = resolve_local_ref(root, &sub);
+    if (!prop || !prop->is_object()) continue;
+    if (auto def = prop->find("default"); def != prop->end()) out.values.emplace_back(key, *def);
+    Defaults inner = collect_defaults(root, *prop, depth + 1);
+    if (!inner.values.empty() || !inner.nested.empty()) out.nested.emplace_back(key, std::move(inner));
   }
-  return node;
+  return out;
 }
 
-void fill_defaults(const nlohmann::json& root, const nlohmann::json& schema, nlohmann::json& instance) {
-  const nlohmann::json* node = resolve_ref(root, &schema);
-  if (!node || !node->is_object() || !instance.is_object()) return;
-  auto props = node->find("properties");
-  if (props == node->end()) return;
-  for (const auto& [key, sub] : props->items()) {
-    const nlohmann::json* prop = resolve_ref(root, &sub);
-    if (!prop || !prop->is_object()) continue;
-    if (!instance.contains(key)) {
-      if (auto def = prop->find("default"); def != prop->end()) instance[key] = *def;
-    } else if (instance[key].is_object()) {
-      fill_defaults(root, *prop, instance[key]);
-    }
-  }
+void fill_defaults(const Defaults& defaults, nlohmann::json& instance) {
+  if (!instance.is_object()) return;
+  for (const auto& [key, value] : defaults.values)
+    if (!instance.contains(key)) instance[key] = value;
+  for (const auto& [key, inner] : defaults.nested)
+    if (auto it = instance.find(key); it != instance.end()) fill_defaults(inner, *it);
 }
 
 }  // namespace
@@ -107,7 +117,7 @@ void fill_defaults(const nlohmann::json& root, const nlohmann::json& schema, nlo
 void SchemaRegistry::apply_defaults(std::string_view name, nlohmann::json& instance) const {
   const Entry* e = find(name);
   if (!e) throw std::logic_error("no schema named '" + std::string(name) + "'");
-  fill_defaults(e->document, e->document, instance);
+  fill_defaults(e->defaults, instance);
 }
 
 }  // namespace aerocalc::api

@@ -2,48 +2,66 @@
 #include "tabular.hpp"
 
 #include <algorithm>
-#include <charconv>
+
+#include "aerocalc/api/json_writer.hpp"
 
 namespace aerocalc::api {
 
-void put_columns(nlohmann::json& body, const std::vector<Column>& columns, UnitSystem system, bool as_array) {
-  for (const auto& column : columns) {
-    std::vector<double> values(column.si_values.size());
-    std::transform(column.si_values.begin(), column.si_values.end(), values.begin(),
-                   [&](double v) { return from_si(v, column.quantity, system); });
-    if (as_array) body[column.name] = std::move(values);
-    else body[column.name] = values.empty() ? 0.0 : values.front();
-  }
+Column to_output(SiColumn column, UnitSystem system) {
+  for (double& v : column.si_values) v = from_si(v, column.quantity, system);
+  return {std::move(column.name), unit_symbol(column.quantity, system), std::move(column.si_values)};
 }
 
-namespace {
-void append_number(std::string& out, double v) {
-  char buffer[32];
-  auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);  // shortest round-trip form
-  out.append(buffer, ec == std::errc() ? end : buffer);
-}
-}  // namespace
-
-std::string columns_to_csv(const nlohmann::json& body, const std::vector<std::pair<std::string, Quantity>>& names,
-                           UnitSystem system) {
-  std::vector<std::pair<std::string, const nlohmann::json*>> present;
+std::string render_json(const Computed& computed) {
+  std::size_t size = 64;
+  for (const auto& c : computed.columns) size += c.name.size() + 8 + 24 * c.values.size();
   std::string out;
-  for (const auto& [name, quantity] : names) {
-    auto it = body.find(name);
-    if (it == body.end()) continue;
-    out += present.empty() ? "" : ",";
-    out += name;
-    if (auto unit = unit_symbol(quantity, system); !unit.empty()) out += " [" + unit + "]";
-    present.emplace_back(name, &*it);
+  out.reserve(size);
+  out += '{';
+  bool first = true;
+  auto key = [&](const std::string& name) {
+    if (!first) out += ',';
+    first = false;
+    append_json(out, name);
+    out += ':';
+  };
+  for (const auto& c : computed.columns) {
+    key(c.name);
+    if (!computed.rows_as_arrays) {
+      append_json_number(out, c.values.empty() ? 0.0 : c.values.front());
+      continue;
+    }
+    out += '[';
+    for (std::size_t i = 0; i < c.values.size(); ++i) {
+      if (i) out += ',';
+      append_json_number(out, c.values[i]);
+    }
+    out += ']';
+  }
+  for (const auto& [name, value] : computed.fields.items()) {
+    key(name);
+    append_json(out, value);
+  }
+  out += '}';
+  return out;
+}
+
+std::string render_csv(const Computed& computed) {
+  std::string out;
+  std::size_t rows = 0;
+  for (std::size_t c = 0; c < computed.columns.size(); ++c) {
+    const Column& column = computed.columns[c];
+    out += c ? "," : "";
+    out += column.name;
+    if (!column.unit.empty()) out += " [" + column.unit + "]";
+    rows = std::max(rows, column.values.size());
   }
   out += "\r\n";
-  std::size_t rows = 0;
-  for (const auto& [_, value] : present) rows = std::max<std::size_t>(rows, value->is_array() ? value->size() : 1);
+  out.reserve(out.size() + rows * computed.columns.size() * 22);
   for (std::size_t r = 0; r < rows; ++r) {
-    for (std::size_t c = 0; c < present.size(); ++c) {
+    for (std::size_t c = 0; c < computed.columns.size(); ++c) {
       if (c) out += ',';
-      const nlohmann::json& v = *present[c].second;
-      append_number(out, v.is_array() ? v[r].get<double>() : v.get<double>());
+      append_json_number(out, computed.columns[c].values[r]);
     }
     out += "\r\n";
   }

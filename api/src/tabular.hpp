@@ -6,27 +6,30 @@
 
 #include <nlohmann/json.hpp>
 
+#include "aerocalc/api/route.hpp"
 #include "aerocalc/api/units.hpp"
 
-// Column-shaped results (one value per input element), written as JSON
+// Column-shaped results (one value per input element): built in SI by the
+// endpoint families, converted to the request's units, and written as JSON
 // fields (scalars for a scalar request, arrays for an array request) or as
 // CSV with a header row of names and units.
 namespace aerocalc::api {
 
-struct Column {
+/// A column as an endpoint computes it: SI values and the quantity they are.
+struct SiColumn {
   std::string name;
   Quantity quantity;
-  std::vector<double> si_values;  ///< one per row, SI units
+  std::vector<double> si_values;
 };
 
-/// Put each column into `body` as `name`: converted to `system`, an array
-/// when `as_array`, else the single value.
-void put_columns(nlohmann::json& body, const std::vector<Column>& columns, UnitSystem system, bool as_array);
+/// Convert to `system` for the response.
+Column to_output(SiColumn column, UnitSystem system);
 
-/// CSV of the fields of `body` named in `names` (those present), rows in
-/// order; header "name [unit]" using `quantities` for the units.
-std::string columns_to_csv(const nlohmann::json& body, const std::vector<std::pair<std::string, Quantity>>& names,
-                           UnitSystem system);
+/// The response document: the columns (in their order) and then `fields`.
+std::string render_json(const Computed& computed);
+
+/// CSV: header "name [unit]", then one row per element.
+std::string render_csv(const Computed& computed);
 
 /// A request field that is a number or an array of numbers, as a vector.
 std::vector<double> as_vector(const nlohmann::json& value);

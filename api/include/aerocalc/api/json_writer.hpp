@@ -15,4 +15,10 @@ namespace aerocalc::api {
 /// a non-finite number (never produced on purpose) is written as null.
 std::string to_json_text(const nlohmann::json& value);
 
+/// Append the JSON text of `value` to `out` (as to_json_text).
+void append_json(std::string& out, const nlohmann::json& value);
+
+/// Append a number as to_json_text writes it (shortest round trip, -0.0, null if not finite).
+void append_json_number(std::string& out, double value);
+
 }  // namespace aerocalc::api

@@ -4,6 +4,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +14,22 @@ namespace aerocalc::api {
 enum class Format { Json, Csv };
 
 using PathParams = std::map<std::string, std::string>;
+
+/// One output quantity with a value per row, already in the response's units.
+struct Column {
+  std::string name;   ///< response field, e.g. "pressure"
+  std::string unit;   ///< unit symbol for CSV headers ("Pa"); empty when dimensionless
+  std::vector<double> values;
+};
+
+/// What a computation answers: tabular columns (written straight to JSON or
+/// CSV without building a JSON tree, which dominates big responses) and the
+/// other fields of the document (meta, scalars).
+struct Computed {
+  std::vector<Column> columns;
+  bool rows_as_arrays = false;  ///< array request: each column an array; scalar request: its single value
+  nlohmann::json fields = nlohmann::json::object();
+};
 
 /// A response that is not a computation (documents, service endpoints).
 struct Reply {
@@ -35,13 +52,13 @@ struct Route {
   std::string response_content_type = "application/json";
 
   /// Computation: validated input (defaults applied, SI or English as the
-  /// input says) → response document. The API adds `meta.engine_version`
+  /// input says) → columns and fields. The API adds `meta.engine_version`
   /// and `meta.units`; the function sets `meta.equations`.
-  std::function<nlohmann::json(const nlohmann::json& input)> compute;
+  std::function<Computed(const nlohmann::json& input)> compute;
   /// Whether a cache lookup is cheaper than computing this input.
   std::function<bool(const nlohmann::json& input)> worth_caching;
-  /// CSV rendering of a response document, for routes with tabular output.
-  std::function<std::string(const nlohmann::json& body)> to_csv;
+  /// Whether the columns are also offered as text/csv (header row of names and units).
+  bool offers_csv = false;
 
   /// Non-computation routes.
   std::function<Reply(const PathParams& params)> serve;
