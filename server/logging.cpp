@@ -4,7 +4,6 @@
 #include <memory>
 
 #include <nlohmann/json.hpp>
-#include <spdlog/async.h>
 #include <spdlog/pattern_formatter.h>
 #include <spdlog/sinks/base_sink.h>
 #include <spdlog/sinks/stdout_sinks.h>
@@ -27,12 +26,12 @@ class JsonEscapedMessage : public spdlog::custom_flag_formatter {
   std::unique_ptr<custom_flag_formatter> clone() const override { return std::make_unique<JsonEscapedMessage>(); }
 };
 
-// stdout through stdio's buffer, flushed by flush() (spdlog's periodic
-// flusher) instead of after every line as spdlog's stdout sinks do: a write
-// syscall per request under one mutex costs the whole server latency
-// (bench/README.md, --access-log false vs true). Used from the single async
-// logging thread only, hence no mutex.
-class BufferedStdoutSink : public spdlog::sinks::base_sink<spdlog::details::null_mutex> {
+// stdout through a 64 KiB stdio buffer, flushed by flush() (spdlog's
+// periodic flusher, every second) instead of after every line as spdlog's
+// stdout sinks do: a write syscall per request under one mutex costs the
+// whole server latency (bench/README.md, --access-log false vs true). The
+// lock is held only to format into the buffer.
+class BufferedStdoutSink : public spdlog::sinks::base_sink<std::mutex> {
  protected:
   void sink_it_(const spdlog::details::log_msg& msg) override {
     spdlog::memory_buf_t line;
@@ -56,12 +55,13 @@ std::shared_ptr<spdlog::logger> make_service_logger(const std::string& pattern) 
   return logger;
 }
 
-// Access lines: one per request, handed to a background thread so a worker
-// only formats into a queue slot. The queue blocks when full rather than drop lines.
+// Access lines: one per request, formatted by the worker into the buffer.
+// (An async logger was tried: its queue wakes the logging thread with a futex
+// call per line and was slower here.)
 std::shared_ptr<spdlog::logger> make_access_logger(const std::string& pattern) {
-  spdlog::init_thread_pool(16384, 1);
-  auto logger = std::make_shared<spdlog::async_logger>("access", std::make_shared<BufferedStdoutSink>(),
-                                                       spdlog::thread_pool(), spdlog::async_overflow_policy::block);
+  static char buffer[1 << 16];
+  std::setvbuf(stdout, buffer, _IOFBF, sizeof buffer);
+  auto logger = std::make_shared<spdlog::logger>("access", std::make_shared<BufferedStdoutSink>());
   set_pattern(*logger, pattern);
   return logger;
 }
