@@ -13,9 +13,9 @@ namespace {
 
 using nlohmann::json;
 
-// Split "/v1/schemas/{name}" or a request path into segments.
-std::vector<std::string_view> segments(std::string_view path) {
-  std::vector<std::string_view> out;
+// Call `each` with every non-empty segment of a path ("/v1/schemas/x" -> v1, schemas, x).
+template <typename F>
+void for_each_segment(std::string_view path, F&& each) {
   std::size_t start = 0;
   while (start < path.size()) {
     if (path[start] == '/') {
@@ -24,23 +24,30 @@ std::vector<std::string_view> segments(std::string_view path) {
     }
     auto end = path.find('/', start);
     if (end == std::string_view::npos) end = path.size();
-    out.push_back(path.substr(start, end - start));
+    each(path.substr(start, end - start));
     start = end;
   }
-  return out;
 }
 
-bool path_matches(std::string_view pattern, std::string_view path, PathParams& params) {
-  auto want = segments(pattern);
-  auto have = segments(path);
-  if (want.size() != have.size()) return false;
+bool is_placeholder(const std::string& segment) {
+  return segment.size() > 2 && segment.front() == '{' && segment.back() == '}';
+}
+
+// Whether `path` fits a route's pattern segments; fills `params` from {placeholders}.
+bool path_matches(const std::vector<std::string>& want, std::string_view path, PathParams& params) {
+  std::size_t i = 0;
+  bool fits = true;
   PathParams found;
-  for (std::size_t i = 0; i < want.size(); ++i) {
-    if (want[i].size() > 2 && want[i].front() == '{' && want[i].back() == '}')
-      found[std::string(want[i].substr(1, want[i].size() - 2))] = std::string(have[i]);
-    else if (want[i] != have[i])
-      return false;
-  }
+  for_each_segment(path, [&](std::string_view have) {
+    if (!fits || i >= want.size()) {
+      fits = false;
+      return;
+    }
+    if (is_placeholder(want[i])) found[want[i].substr(1, want[i].size() - 2)] = std::string(have);
+    else if (want[i] != have) fits = false;
+    ++i;
+  });
+  if (!fits || i != want.size()) return false;
   params = std::move(found);
   return true;
 }
@@ -68,15 +75,21 @@ Api::Api() {
   register_document_routes(*this);
 }
 
-void Api::add(Route route) { routes_.push_back(std::move(route)); }
+void Api::add(Route route) {
+  std::vector<std::string> pattern;
+  for_each_segment(route.path, [&](std::string_view segment) { pattern.emplace_back(segment); });
+  route_segments_.push_back(std::move(pattern));
+  routes_.push_back(std::move(route));
+}
 
 const Route* Api::match(std::string_view method, std::string_view path, PathParams& params,
                         std::vector<std::string>& allowed) const {
   const std::string_view wanted = method == "HEAD" ? std::string_view("GET") : method;
   allowed.clear();
-  for (const auto& route : routes_) {
+  for (std::size_t r = 0; r < routes_.size(); ++r) {
+    const Route& route = routes_[r];
     PathParams found;
-    if (!path_matches(route.path, path, found)) continue;
+    if (!path_matches(route_segments_[r], path, found)) continue;
     if (route.method == wanted) {
       params = std::move(found);
       return &route;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // /v1/atmosphere: the standard atmosphere (H 2.B-2.D) with airspeeds.
+#include <array>
 #include <optional>
 
 #include "aerocalc/airspeed.hpp"
@@ -136,6 +137,31 @@ std::string element_pointer(const json& in, const std::string& field, std::size_
   return p;
 }
 
+// meta.model, equations and references for each combination of options,
+// built once: building them per request was a third of this route's cost.
+const json& meta_for(atm::Model model, bool with_speed, bool with_length) {
+  static const std::array<json, 8> cache = [] {
+    std::array<json, 8> all;
+    for (int i = 0; i < 8; ++i) {
+      const bool us1976 = i & 1, speed = i & 2, length = i & 4;
+      json equations = {"H 2.21", "H 2.22", "H 2.24", "H 2.26", "H 2.27", "H 2.28", "H 2.17"};
+      if (!us1976) equations.push_back("H 2.29");
+      if (speed) equations.push_back("H 2.18");
+      if (speed && length) equations.push_back("H 2.20");
+      json references = json::array();
+      if (us1976)
+        references.push_back("U.S. Standard Atmosphere, 1976 (NOAA-S/T 76-1562): Table 4 layers, eq. 51 viscosity");
+      if (speed)
+        references.push_back("NACA Report 1135 (1953): isentropic and Rayleigh pitot relations for calibrated airspeed");
+      all[static_cast<std::size_t>(i)] = {
+          {"model", us1976 ? "us1976" : "handbook"}, {"equations", equations}, {"references", references}};
+    }
+    return all;
+  }();
+  const std::size_t index = (model == atm::Model::US1976 ? 1 : 0) + (with_speed ? 2 : 0) + (with_length ? 4 : 0);
+  return cache[index];
+}
+
 Computed compute(const json& in) {
   const Query q = read_query(in);
   const bool with_speed = !q.velocity.empty();
@@ -177,16 +203,7 @@ Computed compute(const json& in) {
   out.rows_as_arrays = q.as_array;
   for (auto& c : columns) out.columns.push_back(to_output(std::move(c), q.units));
 
-  json equations = {"H 2.21", "H 2.22", "H 2.24", "H 2.26", "H 2.27", "H 2.28", "H 2.17"};
-  if (q.model == atm::Model::Handbook) equations.push_back("H 2.29");
-  if (with_speed) equations.push_back("H 2.18");
-  if (q.length) equations.push_back("H 2.20");
-  json references = json::array();
-  if (q.model == atm::Model::US1976)
-    references.push_back("U.S. Standard Atmosphere, 1976 (NOAA-S/T 76-1562): Table 4 layers, eq. 51 viscosity");
-  if (with_speed)
-    references.push_back("NACA Report 1135 (1953): isentropic and Rayleigh pitot relations for calibrated airspeed");
-  out.fields["meta"] = {{"model", in.at("model")}, {"equations", equations}, {"references", references}};
+  out.fields["meta"] = meta_for(q.model, with_speed, q.length.has_value());
   return out;
 }
 

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 # Server benchmark: starts aerocalc-server on a loopback port with a fresh
 # SQLite file, drives it with wrk, prints a markdown table. See bench/README.md.
-#   bench/wrk/run.sh [BUILD_DIR]     (env: DURATION=5 CONNECTIONS="8 64 256" THREADS=2)
+#   bench/wrk/run.sh [BUILD_DIR]     (env: DURATION=5 CONNECTIONS="8 64 256" THREADS=2 REPEATS=0 SETTINGS=1)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-$here/../../build}
@@ -46,20 +46,41 @@ header() {
   echo "|---|---|---|---|---|---|---|"
 }
 
-echo "## Endpoints (defaults: $(nproc) cores, wrk -t$wrk_threads, ${duration}s each)"
+warm_cache() {  # the hit case's body, stored once
+  curl -s -o /dev/null -X POST -H 'Content-Type: application/json' \
+    --data "$(python3 -c 'print("{\"altitude\":[" + ",".join(str(i * 40) for i in range(256)) + "]}")')" \
+    "http://127.0.0.1:$port/v1/atmosphere"
+}
+
+# A fresh server for each connection count, so that no case inherits the
+# state (threads, heap, WAL) that the heavier cases before it left behind.
+echo "## Endpoints (defaults: $(nproc) cores, wrk -t$wrk_threads, ${duration}s each, a fresh server per connection count)"
 header
-start_server --access-log true
-base="http://127.0.0.1:$port"
-# Warm the cache for the hit case.
-curl -s -o /dev/null -X POST -H 'Content-Type: application/json' \
-  --data "$(python3 -c 'print("{\"altitude\":[" + ",".join(str(i * 40) for i in range(256)) + "]}")')" "$base/v1/atmosphere"
 for c in $connections; do
+  start_server
+  warm_cache
+  base="http://127.0.0.1:$port"
   run "GET /healthz" "$c" "$base/healthz"
   run "GET /v1/atmosphere?altitude=1000" "$c" "$base/v1/atmosphere?altitude=1000"
   run "POST /v1/atmosphere 256 alt, miss" "$c" "$base/v1/atmosphere" post_miss.lua
   run "POST /v1/atmosphere 256 alt, hit" "$c" "$base/v1/atmosphere" post_hit.lua
+  stop_server
 done
-stop_server
+
+# The targets compare /v1/atmosphere with /healthz at 64 connections; on a
+# small shared machine one run is noisy, so REPEATS=N measures the pair N
+# more times, each on a fresh server.
+if [ "${REPEATS:-0}" -gt 0 ]; then
+  echo
+  echo "## Repeats at 64 connections (GET /healthz, then GET /v1/atmosphere?altitude=1000, fresh server each)"
+  header
+  for r in $(seq "$REPEATS"); do
+    start_server
+    run "GET /healthz (repeat $r)" 64 "http://127.0.0.1:$port/healthz"
+    run "GET /v1/atmosphere?altitude=1000 (repeat $r)" 64 "http://127.0.0.1:$port/v1/atmosphere?altitude=1000"
+    stop_server
+  done
+fi
 
 if [ "${SETTINGS:-1}" = 1 ]; then
   echo

@@ -47,6 +47,7 @@ class Api {
  private:
   SchemaRegistry schemas_;
   std::vector<Route> routes_;
+  std::vector<std::vector<std::string>> route_segments_;  ///< routes_[i].path split at '/', for match()
 };
 
 /// The OpenAPI 3.1 document of every route in the table, with the schemas as
