@@ -96,7 +96,7 @@ TEST(ParseJsonBody, NaNAndInfinityLiteralsAre400MentioningNaN) {
   }
 }
 
-// Regression test (bug found and fixed at api/src/json_input.cpp:15-19): the NaN hint is given whenever "inf" or
+// Regression test for a fixed bug (was at api/src/json_input.cpp:15-19). Before the fix: the NaN hint is given whenever "inf" or
 // "nan" occurs within 16 bytes of the error, so a trailing comma after the
 // string "info" is explained as a NaN/Infinity problem.
 TEST(ParseJsonBody, NaNHintIsNotGivenForWordsThatMerelyContainInf) {
@@ -220,7 +220,7 @@ TEST(QueryToJson, PointerEscapesTheKey) {
   EXPECT_EQ(e.errors()[0].pointer, "/a~1b");
 }
 
-// Regression test (bug found and fixed at api/src/json_input.cpp:40-42): std::from_chars reports underflow
+// Regression test for a fixed bug (was at api/src/json_input.cpp:40-42). Before the fix: std::from_chars reports underflow
 // ("1e-999", "2e-324") as result_out_of_range too, and the code turns every
 // out-of-range into HUGE_VAL, so a tiny number is refused as "not a finite
 // number". The same text in a JSON body parses as 0 (ParseJsonBody.UnderflowIsZeroNotAnError).
@@ -231,7 +231,7 @@ TEST(QueryToJson, UnderflowIsZeroNotANonFiniteError) {
   EXPECT_EQ(doc["altitude"].get<double>(), 0.0);
 }
 
-// Regression test (bug found and fixed at api/src/json_input.cpp:38): the leading '+' is skipped before
+// Regression test for a fixed bug (was at api/src/json_input.cpp:38). Before the fix: the leading '+' is skipped before
 // from_chars, which then accepts a sign of its own: "+-5" becomes -5 instead
 // of staying a string that the schema rejects.
 TEST(QueryToJson, PlusMinusIsNotANumber) {

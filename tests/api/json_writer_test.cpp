@@ -109,7 +109,7 @@ TEST(JsonWriter, ExtremeDoublesRoundTripBitForBit) {
   }
 }
 
-// Regression test (bug found and fixed at api/src/json_writer.cpp:34): std::to_chars writes -0.0 as "-0",
+// Regression test for a fixed bug (was at api/src/json_writer.cpp:34). Before the fix: std::to_chars writes -0.0 as "-0",
 // which JSON readers (nlohmann, Python) parse as the integer 0: the sign is
 // lost. json::dump writes "-0.0".
 TEST(JsonWriter, NegativeZeroRoundTripsBitForBit) {

@@ -329,7 +329,7 @@ TEST(SchemaValidate, ExclusiveMinimumViolationGivesTheValue) {
   EXPECT_TRUE(contains(e->message, "(got 0)")) << e->message;
 }
 
-// Regression test (bug found and fixed at api/src/schema_messages.cpp:219-223): the bound is valijson's
+// Regression test for a fixed bug (was at api/src/schema_messages.cpp:219-223). Before the fix: the bound is valijson's
 // std::to_string text, so the message reads "must be greater than or equal to
 // -100.000000"; it should give the bound as the schema writes it (-100, 0).
 TEST(SchemaValidate, BoundIsWrittenAsTheSchemaWritesIt) {
@@ -397,7 +397,7 @@ TEST(SchemaValidate, MaxErrorsCapsTheList) {
   EXPECT_EQ(errors[0].pointer, "/altitude/0");
 }
 
-// Regression test (bug found and fixed at api/src/schema_messages.cpp:244): the cap is applied before the "is
+// Regression test for a fixed bug (was at api/src/schema_messages.cpp:244). Before the fix: the cap is applied before the "is
 // required" entries covered by "give exactly one of" are dropped (248-256),
 // so with a cap below 4, {} yields "/altitude is required" (as if altitude
 // were mandatory) and never the oneOf sentence; and 25 bad velocities without
