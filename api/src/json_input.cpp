@@ -59,6 +59,11 @@ bool parse_number(const std::string& text, double& value) {
   return ec == std::errc() && ptr == end;
 }
 
+// No request document needs more nesting than this; deeper input would only
+// exhaust the worker's stack in the recursive passes that follow the parse.
+constexpr int kMaxNestingDepth = 64;
+struct TooDeep {};
+
 }  // namespace
 
 json parse_json_body(std::string_view body) {
@@ -66,7 +71,14 @@ json parse_json_body(std::string_view body) {
     throw ApiError(400, status_title(400), "The request body is empty; send a JSON object.");
   json document;
   try {
-    document = json::parse(body);
+    document = json::parse(body, [](int depth, json::parse_event_t, json&) {
+      if (depth > kMaxNestingDepth) throw TooDeep{};
+      return true;
+    });
+  } catch (const TooDeep&) {
+    throw ApiError(400, status_title(400),
+                   "The request body nests arrays or objects more than " + std::to_string(kMaxNestingDepth) +
+                       " levels deep; no aerocalc request needs that.");
   } catch (const json::parse_error& e) {
     std::string detail = "The request body is not valid JSON (byte " + std::to_string(e.byte) + ")";
     if (is_non_finite_literal(body, e.byte))

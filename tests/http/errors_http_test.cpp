@@ -91,6 +91,14 @@ TEST_F(ErrorsHttp, EmptyAndOverLimitArrays) {
   post(R"({"altitude": )" + many + "]}", 422, "/altitude");
 }
 
+TEST_F(ErrorsHttp, DeeplyNestedBodyIs400NotACrash) {
+  // 400,000 levels fit in 1 MiB; recursion over them once crashed the server.
+  post(std::string(400000, '[') + std::string(400000, ']'), 400);
+  post(R"({"altitude": )" + std::string(200000, '[') + std::string(200000, ']') + "}", 400);
+  post(R"({"altitude": )" + std::string(65, '[') + "0" + std::string(65, ']') + "}", 400);
+  post(R"({"altitude": [[0]]})", 422, "/altitude/0");  // shallow nesting is a type error, not a parse error
+}
+
 TEST_F(ErrorsHttp, TwoMebibyteBodyIs413) {
   std::string body = R"({"altitude": [)" + std::string(2 << 20, ' ') + "0]}";
   post(body, 413);

@@ -13,7 +13,8 @@ namespace aerocalc::api {
 
 /// Parse a request body. Throws ApiError 400 for an empty body, malformed
 /// JSON (naming the byte offset and, for NaN/Infinity, why) and numbers that
-/// do not fit a double (1e999: the parser refuses them, so no pointer).
+/// do not fit a double (1e999: the parser refuses them, so no pointer), and
+/// for nesting deeper than 64 levels.
 nlohmann::json parse_json_body(std::string_view body);
 
 /// Query parameters → a request document: "1000" becomes a number,
