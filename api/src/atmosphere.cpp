@@ -193,7 +193,12 @@ Computed compute(const json& in) {
     } catch (const aerocalc::Error& e) {
       const std::string field = e.field().empty() ? q.driver_field : e.field();
       const bool per_row = field == q.driver_field || field == "velocity";
-      errors.push_back({per_row ? element_pointer(in, field, i) : "/" + field, e.what()});
+      // The engine states values and limits in SI; say so to someone who sent English units.
+      std::string message = e.what();
+      if (q.units == UnitSystem::English)
+        message += " (values and limits in SI units: 1 ft = 0.3048 m, 1 lbf/ft^2 = 47.880 Pa, "
+                   "1 slug/ft^3 = 515.38 kg/m^3, 1 R = 5/9 K)";
+      errors.push_back({per_row ? element_pointer(in, field, i) : "/" + field, std::move(message)});
       if (!per_row) break;  // the same for every row: say it once
     }
   }

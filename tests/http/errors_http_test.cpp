@@ -82,6 +82,8 @@ TEST_F(ErrorsHttp, OutOfRangeAndImpossibleValues) {
   post(R"({"altitude": 0, "units": "Metric"})", 422, "/units");
   post(R"({"altitude": 0, "model": "icao"})", 422, "/model");
   post(R"({"altitude": [0, 1], "velocity": [1, 2, 3]})", 422, "/velocity");
+  const json english = post(R"({"altitude": 400000, "units": "English"})", 422, "/altitude");
+  EXPECT_NE(english.dump().find("SI units"), std::string::npos) << english.dump();
 }
 
 TEST_F(ErrorsHttp, EmptyAndOverLimitArrays) {
