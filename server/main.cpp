@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // aerocalc-server: flags → logging → cache → HTTP until SIGINT/SIGTERM.
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -46,19 +47,26 @@ int main(int argc, char** argv) {
     HttpServer server(config, api, cache);
     const int port = server.bind();
 
-    std::atomic<bool> signalled{false};
+    std::atomic<bool> signalled{false}, returned{false};
     std::thread waiter([&] {
       int signal = 0;
       sigwait(&stop_signals, &signal);
       signalled = true;
-      spdlog::info("received {}: finishing in-flight requests, then stopping", signal == SIGINT ? "SIGINT" : "SIGTERM");
-      server.stop();
+      if (!returned)
+        spdlog::info("received {}: finishing in-flight requests, then stopping", signal == SIGINT ? "SIGINT" : "SIGTERM");
+      // A signal that lands before run() has started listening would be lost
+      // on a single stop(): repeat until run() has returned.
+      while (!returned) {
+        server.stop();
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
     });
     spdlog::info("aerocalc-server {} listening on http://{}:{} (threads {}, db {}, cache {})", aerocalc::kEngineVersion,
                  config.host, port, config.effective_threads(), config.db, cache.status());
     spdlog::default_logger()->flush();
     server.run();
     // run() returned: either stopped by the waiter, or the listener failed.
+    returned = true;
     if (!signalled) pthread_kill(waiter.native_handle(), SIGTERM);
     waiter.join();
     spdlog::info("stopped");

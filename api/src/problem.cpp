@@ -39,6 +39,8 @@ std::string problem_type(int status) {
     case 404: return "/problems/not-found";
     case 405: return "/problems/method-not-allowed";
     case 413: return "/problems/request-too-large";
+    case 414: return "/problems/uri-too-long";
+    case 431: return "/problems/headers-too-large";
     case 415: return "/problems/unsupported-media-type";
     case 422: return "/problems/invalid-request";
     case 503: return "/problems/unavailable";
