@@ -249,21 +249,21 @@ class HttpServer::Impl {
 
   // The one place where exceptions become responses.
   void answer_exception(const httplib::Request& req, httplib::Response& res, std::exception_ptr ep) {
+    std::string what;
     try {
       std::rethrow_exception(ep);
     } catch (const api::ApiError& e) {
       write_problem(req, res, e);
+      return;
     } catch (const std::exception& e) {
-      spdlog::error("request {} {} {}: unhandled exception: {}", t_request.id, req.method, req.path, e.what());
-      write_problem(req, res, api::ApiError(500, api::status_title(500),
-                                            "The server failed to answer this request; it has been logged with "
-                                            "request id " + t_request.id + "."));
+      what = e.what();
     } catch (...) {
-      spdlog::error("request {} {} {}: unhandled non-standard exception", t_request.id, req.method, req.path);
-      write_problem(req, res, api::ApiError(500, api::status_title(500),
-                                            "The server failed to answer this request; it has been logged with "
-                                            "request id " + t_request.id + "."));
+      what = "a non-standard exception";
     }
+    spdlog::error("request {} {} {}: unhandled exception: {}", t_request.id, req.method, req.path, what);
+    write_problem(req, res, api::ApiError(500, api::status_title(500),
+                                          "The server failed to answer this request; it has been logged with "
+                                          "request id " + t_request.id + "."));
   }
 
   void write_problem(const httplib::Request& req, httplib::Response& res, const api::ApiError& e) {

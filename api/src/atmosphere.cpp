@@ -25,7 +25,13 @@ namespace atm = aerocalc::atmosphere;
 // about half of the requests repeat, which is where we put the line.
 constexpr std::size_t kCacheFromElements = 256;
 
-// Output columns in response order, with their quantities (for units and CSV).
+// Output columns in response order, with their quantities (for units and CSV):
+// the atmospheric state, then (with a velocity) the airspeeds, then (with a
+// length too) the Reynolds number, so that a response has a prefix of them.
+constexpr std::size_t kStateFields = 12;
+constexpr std::size_t kSpeedFields = 6;
+constexpr std::size_t kReynoldsField = kStateFields + kSpeedFields;
+
 const std::vector<std::pair<std::string, Quantity>>& output_fields() {
   static const std::vector<std::pair<std::string, Quantity>> fields = {
       {"geometric_altitude", Quantity::Length},
@@ -167,29 +173,27 @@ Computed compute(const json& in) {
   const bool with_speed = !q.velocity.empty();
   const std::size_t n = q.rows;
 
+  const std::size_t count = !with_speed ? kStateFields : q.length ? kReynoldsField + 1 : kReynoldsField;
   std::vector<SiColumn> columns;
-  for (const auto& [name, quantity] : output_fields()) {
-    if (!with_speed && name == "true_airspeed") break;
-    if (name == "reynolds_number" && !q.length) continue;
-    columns.push_back({name, quantity, std::vector<double>(n)});
-  }
+  for (std::size_t c = 0; c < count; ++c)
+    columns.push_back({output_fields()[c].first, output_fields()[c].second, std::vector<double>(n)});
 
   std::vector<FieldError> errors;
   for (std::size_t i = 0; i < n && errors.size() < 20; ++i) {
     const double driver = q.driver_values[q.driver_values.size() == 1 ? 0 : i];
     try {
       const atm::State s = state_for(q, driver);
-      const double values[] = {s.geometric_altitude, s.geopotential_altitude, s.temperature, s.pressure,
+      const double values[kStateFields] = {s.geometric_altitude, s.geopotential_altitude, s.temperature, s.pressure,
                                s.density, s.speed_of_sound, s.dynamic_viscosity, s.kinematic_viscosity,
                                s.gravity, s.theta, s.delta, s.sigma};
-      for (std::size_t c = 0; c < std::size(values); ++c) columns[c].si_values[i] = values[c];
+      for (std::size_t c = 0; c < kStateFields; ++c) columns[c].si_values[i] = values[c];
       if (!with_speed) continue;
       const double speed = q.velocity[q.velocity.size() == 1 ? 0 : i];
       const airspeed::Airspeeds a = airspeed::from(speed, q.velocity_kind, s);
-      const double speeds[] = {a.true_airspeed, a.equivalent_airspeed, a.calibrated_airspeed,
+      const double speeds[kSpeedFields] = {a.true_airspeed, a.equivalent_airspeed, a.calibrated_airspeed,
                                a.mach, a.dynamic_pressure, a.impact_pressure};
-      for (std::size_t c = 0; c < std::size(speeds); ++c) columns[12 + c].si_values[i] = speeds[c];
-      if (q.length) columns[18].si_values[i] = airspeed::reynolds_number(a.true_airspeed, *q.length, s);
+      for (std::size_t c = 0; c < kSpeedFields; ++c) columns[kStateFields + c].si_values[i] = speeds[c];
+      if (q.length) columns[kReynoldsField].si_values[i] = airspeed::reynolds_number(a.true_airspeed, *q.length, s);
     } catch (const aerocalc::Error& e) {
       const std::string field = e.field().empty() ? q.driver_field : e.field();
       const bool per_row = field == q.driver_field || field == "velocity";
