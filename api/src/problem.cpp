@@ -4,13 +4,13 @@
 namespace aerocalc::api {
 
 ApiError invalid_request(std::vector<FieldError> errors) {
-  std::string detail = errors.size() == 1
-                           ? "The request has an invalid field: " + errors.front().message
-                           : "The request has " + std::to_string(errors.size()) +
-                                 " invalid fields; see errors[] for each.";
-  if (errors.size() == 1 && !errors.front().pointer.empty())
-    detail = "The request has an invalid field at " + errors.front().pointer + ": " +
-             errors.front().message;
+  std::string detail;
+  if (errors.size() != 1)
+    detail = "The request has " + std::to_string(errors.size()) + " invalid fields; see errors[] for each.";
+  else if (errors.front().pointer.empty())
+    detail = "The request has an invalid field: " + errors.front().message;
+  else
+    detail = "The request has an invalid field at " + errors.front().pointer + ": " + errors.front().message;
   return ApiError(422, status_title(422), detail, std::move(errors));
 }
 
